@@ -45,6 +45,9 @@ target_include_directories(pdamp PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_D
 target_link_libraries(pdamp PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt
                       Threads::Threads PRIVATE pdamp_warnings)
 target_compile_definitions(pdamp PUBLIC PDAMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# sqrt without the errno path (nothing reads errno): an inline instruction, which the contact
+# batch's loop needs to be vectorised.
+target_compile_options(pdamp PUBLIC -fno-math-errno)
 
 file(GLOB PDAMP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/pdamp/*.cpp)
 add_executable(pdamp_cli ${PDAMP_APP_SOURCES})

@@ -38,8 +38,10 @@
 //     about w_r = 0, and a resting contact feels no rolling torque.
 //   beta (here >= 0) is the damping ratio found from the requested restitution e so that a binary
 //   collision of the clipped model rebounds with exactly e (see restitution.hpp).
-//   Cost: three square roots per contact in stick (sqrt(R* delta), and one per dashpot), one more
-//   when the history must be rotated, when sliding and for rolling resistance; no allocation.
+//   Cost: every contact takes the same path (the stick and slip cases are both computed and one is
+//   selected, so that contacts can share SIMD lanes): four square roots (sqrt(R* delta), sqrt(m* s)
+//   for both dashpots, the history rotation, the slip root), five with rolling resistance; two
+//   divisions, three with rolling resistance; no allocation.
 // Units: SI. Valid for small overlaps (delta << R*). Reference: Tsuji et al., Powder Technol. 71
 // (1992) 239; Di Renzo & Di Maio, Chem. Eng. Sci. 59 (2004) 525; LIGGGHTS hertz/tangential_history.
 #include "pdamp/core/vec3.hpp"
@@ -92,6 +94,27 @@ struct ContactForce {
   Vec3 force() const { return normal_elastic + normal_damping + tangential_elastic + tangential_damping; }
   Vec3 tangential() const { return tangential_elastic + tangential_damping; }
 };
+
+// One evaluation in the form the contact loops use: magnitudes along the normal, vectors in the
+// tangent plane. The force on i is -normal n + tangential_elastic + tangential_damping.
+struct ContactResponse {
+  double elastic_normal = 0.0;    // k_n delta^{3/2}, N
+  double normal = 0.0;            // F_n = max(k_n delta^{3/2} + c_n d(delta)/dt, 0), N
+  Vec3 tangential_elastic;        // on i, N
+  Vec3 tangential_damping;        // on i, N
+  Vec3 rolling_torque;            // on i; j receives the opposite, N m
+  Vec3 history;                   // xi_t at the end of the step, m
+  double slip_dissipation = 0.0;  // J, this step
+  double elastic_energy = 0.0;    // J, stored at the end of the step
+  bool sliding = false;
+};
+
+// The law on plain values: delta, n, v_rel, w_rel and R*, m* as in ContactKinematics, `history`
+// the xi_t of the last step. Pure.
+[[gnu::always_inline]] inline ContactResponse hertz_mindlin(const ContactPairParams& p, double delta, const Vec3& n,
+                                                            const Vec3& v_rel, const Vec3& w_rel,
+                                                            double effective_radius, double effective_mass,
+                                                            const Vec3& history, double dt);
 
 // Evaluates the contact and advances its history by dt. Pure: depends only on its arguments.
 // Defined inline in contact_law_inline.hpp (included below).

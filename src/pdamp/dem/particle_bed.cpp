@@ -21,13 +21,13 @@ void ParticleBed::prepare(const RigidPose& pose, double dt) {
   // Skin: a fifth of the smallest radius keeps rebuilds rare at typical speeds while the list
   // stays short (about 1.6 candidate pairs per contact in a settled bed).
   neighbours_.set_skin(0.2 * r_min_);
-  // Equal spheres (the usual bed): R* and m* of every pair, computed once as the pair loop would.
-  const auto& r = particles_.radius;
-  const auto& m = particles_.mass;
-  equal_spheres_ = n > 0 && std::all_of(r.begin(), r.end(), [&](double ri) { return ri == r[0]; }) &&
-                   std::all_of(m.begin(), m.end(), [&](double mi) { return mi == m[0]; });
-  pair_radius_ = n ? r[0] * r[0] / (r[0] + r[0]) : 0.0;
-  pair_mass_ = n ? m[0] * m[0] / (m[0] + m[0]) : 0.0;
+  // 1/m and 1/I for the kicks (multiplications in the step instead of divisions).
+  inverse_mass_.resize(n);
+  inverse_inertia_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    inverse_mass_[i] = 1.0 / particles_.mass[i];
+    inverse_inertia_[i] = 1.0 / particles_.inertia[i];
+  }
   neighbours_.rebuild(particles_.position, particles_.radius);
   // Wall-contact histories survive a re-preparation (a new drive point starting from the settled
   // bed keeps its wall friction state); they are created when the particle set changes size.
@@ -37,7 +37,7 @@ void ParticleBed::prepare(const RigidPose& pose, double dt) {
   }
   check_contained();
   start_forces(0.0);  // F_n is not known yet: v* = v
-  contact_forces(dt);
+  contact_forces<false>(dt);
 }
 
 inline bool ParticleBed::inside(const Vec3& local) const {
@@ -51,8 +51,7 @@ void ParticleBed::step(double dt, const RigidPose& pose_next) {
   const Advance a = advance(dt);              // v_{n+1/2}, x_{n+1}, v*, w*; containment, displacement
   if (a.lost < particles_.size()) throw lost_particle(a.lost);  // a lost sphere stops the run
   neighbours_.update(particles_.position, particles_.radius, a.moved);  // rebuild past skin/2
-  contact_forces(dt);                         // F_{n+1}, wall load, ledger
-  kick(0.5 * dt);                             // v_{n+1}, w_{n+1}
+  contact_forces<true>(dt);                   // F_{n+1}, wall load, ledger; then v_{n+1}, w_{n+1}
   ++steps_;
 }
 
@@ -75,7 +74,7 @@ ParticleBed::Advance ParticleBed::advance(double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 f = p.force[i], t = p.torque[i];
     const double m = p.mass[i];
-    const double hm = h / m, hi = h / p.inertia[i];
+    const double hm = h * inverse_mass_[i], hi = h * inverse_inertia_[i];
     const Vec3 v = p.velocity[i] + f * hm;
     const Vec3 w = p.angular_velocity[i] + t * hi;
     const Vec3 x = p.position[i] + v * dt;
@@ -90,15 +89,6 @@ ParticleBed::Advance ParticleBed::advance(double dt) {
     if (tracked && neighbours_.moved_too_far(i, x)) a.moved = true;
   }
   return a;
-}
-
-void ParticleBed::kick(double h) {
-  Particles& p = particles_;
-  const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    p.velocity[i] += p.force[i] * (h / p.mass[i]);
-    p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
-  }
 }
 
 SimulationError ParticleBed::lost_particle(std::size_t i) const {
@@ -131,13 +121,14 @@ void ParticleBed::start_forces(double h) {
   forces_valid_ = true;
 }
 
+template <bool kKick>
 void ParticleBed::contact_forces(double dt) {
   wall_load_ = {};
   elastic_energy_ = 0.0;
   contact_count_ = 0;
   max_overlap_ratio_ = 0.0;
   particle_contacts(dt);
-  wall_contacts(dt);
+  wall_contacts<kKick>(dt);
 }
 
 namespace {
@@ -150,13 +141,6 @@ inline void clear_history(ContactHistory& h) {
     h = ContactHistory{};
 }
 
-// Dissipated energy of one contact over a step from its force parts and relative motion.
-void book(Dissipation& d, const ContactForce& f, const Vec3& v_rel, const Vec3& w_rel, double dt) {
-  d.normal_damping -= dot(f.normal_damping, v_rel) * dt;
-  d.tangential_damping -= dot(f.tangential_damping, v_rel) * dt;
-  d.friction_slip += f.slip_dissipation;
-  d.rolling -= dot(f.rolling_torque, w_rel) * dt;
-}
 }  // namespace
 
 void ParticleBed::particle_contacts(double dt) {
@@ -171,63 +155,37 @@ void ParticleBed::particle_contacts(double dt) {
   Vec3* force_on = particles_.force.data();
   Vec3* torque_on = particles_.torque.data();
   const ContactPairParams law = contacts_.particle_particle;
-  // Sums kept in locals (the stores through force_on and torque_on could alias the members),
-  // starting from the members' values so that each sum runs in the same order as before.
-  Dissipation diss = ledger_.particle_particle;
-  double elastic = elastic_energy_;
-  std::size_t count = contact_count_;
-  double max_ratio = max_overlap_ratio_;
-  double max_overlap = 0.0;  // equal spheres: max(delta) / R is max(delta / R), division being monotonic
+  ContactSums sums{ledger_.particle_particle, elastic_energy_, max_overlap_ratio_, contact_count_};
+  PairContactBatch& batch = pair_batch_;
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 xi = x[i];
-    const double ri = radius[i];
+    const Vec3 xi = x[i], vi = v[i], wi = w[i];
+    const double ri = radius[i], mi = mass[i];
     const std::uint32_t end = neighbours_.row_begin(i + 1);
     for (std::uint32_t k = neighbours_.row_begin(i); k < end; ++k) {
       const std::uint32_t j = nbr[k];
       const Vec3 d = x[j] - xi;
       const double rj = radius[j];
       const double sum_r = ri + rj;
-      const double dist2 = norm2(d);
-      if (dist2 >= sum_r * sum_r) {
+      if (norm2(d) >= sum_r * sum_r) {
         clear_history(hist[k]);
         continue;
       }
-      const double dist = std::sqrt(dist2);
-      ContactKinematics kin;
-      kin.overlap = sum_r - dist;
-      kin.normal = d / dist;
-      const double arm_i = ri - 0.5 * kin.overlap;
-      const double arm_j = rj - 0.5 * kin.overlap;
-      kin.relative_velocity = v[i] - v[j] + cross(w[i] * arm_i + w[j] * arm_j, kin.normal);
-      kin.relative_angular_velocity = w[i] - w[j];
-      if (equal_spheres_) {
-        kin.effective_radius = pair_radius_;
-        kin.effective_mass = pair_mass_;
-        max_overlap = std::max(max_overlap, kin.overlap);
-      } else {
-        kin.effective_radius = ri * rj / sum_r;
-        kin.effective_mass = mass[i] * mass[j] / (mass[i] + mass[j]);
-        max_ratio = std::max(max_ratio, kin.overlap / std::min(ri, rj));
-      }
-      const ContactForce f = evaluate_hertz_mindlin(law, kin, hist[k], dt);
-      const Vec3 force = f.force();
-      const Vec3 nxt = cross(kin.normal, f.tangential());
-      force_on[i] += force;
-      force_on[j] -= force;
-      torque_on[i] += nxt * arm_i + f.rolling_torque;
-      torque_on[j] += nxt * arm_j - f.rolling_torque;
-      book(diss, f, kin.relative_velocity, kin.relative_angular_velocity, dt);
-      elastic += f.elastic_energy;
-      ++count;
+      batch.add(static_cast<std::uint32_t>(i), j, k, d, ri, rj, mi, mass[j], vi - v[j], wi, w[j],
+                hist[k].tangential_displacement);
+      if (batch.full()) batch.flush(law, dt, force_on, torque_on, hist, sums);
     }
   }
-  ledger_.particle_particle = diss;
-  elastic_energy_ = elastic;
-  contact_count_ = count;
-  max_overlap_ratio_ = equal_spheres_ ? std::max(max_ratio, max_overlap / r_min_) : max_ratio;
+  batch.flush(law, dt, force_on, torque_on, hist, sums);
+  ledger_.particle_particle = sums.dissipation;
+  elastic_energy_ = sums.elastic_energy;
+  contact_count_ = sums.count;
+  max_overlap_ratio_ = sums.max_overlap_ratio;
 }
 
+// The wall contacts of every sphere, then (kKick) its kick to v_{n+1}, w_{n+1}: its force is
+// complete once its wall contacts are added, as the pair contacts came first.
+template <bool kKick>
 void ParticleBed::wall_contacts(double dt) {
   Particles& p = particles_;
   // Locals, as in particle_contacts: the stores into p.force and p.torque could alias members.
@@ -243,6 +201,7 @@ void ParticleBed::wall_contacts(double dt) {
   double max_ratio = max_overlap_ratio_;
   const int faces = geometry.face_count();
   const std::size_t n = p.size();
+  const double h = 0.5 * dt;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 x = p.position[i];
     const Vec3 local = to_local * (x - pose.center);
@@ -251,40 +210,46 @@ void ParticleBed::wall_contacts(double dt) {
     // the sphere touches now are visited. A sphere away from the walls (most of them) is
     // dismissed with one test per axis and reads or writes no history.
     std::uint8_t& touching = wall_touching_[i];
-    if (touching == 0 && geometry.clear_of_faces(local, r)) continue;
-    for (unsigned todo = geometry.touched_faces(local, r) | touching; todo != 0; todo &= todo - 1) {
-      const int face = std::countr_zero(todo);
-      const WallTouch touch = geometry.touch(local, r, face);
-      const auto bit = static_cast<std::uint8_t>(1u << face);
-      ContactHistory& h = wall_history_[i * faces + face];
-      if (touch.overlap <= 0.0) {  // a face left since the last step: its history is cleared
-        h = ContactHistory{};
-        touching = static_cast<std::uint8_t>(touching & ~bit);
-        continue;
+    if (touching != 0 || !geometry.clear_of_faces(local, r)) {
+      for (unsigned todo = geometry.touched_faces(local, r) | touching; todo != 0; todo &= todo - 1) {
+        const int face = std::countr_zero(todo);
+        const WallTouch touch = geometry.touch(local, r, face);
+        const auto bit = static_cast<std::uint8_t>(1u << face);
+        ContactHistory& hist = wall_history_[i * faces + face];
+        if (touch.overlap <= 0.0) {  // a face left since the last step: its history is cleared
+          hist = ContactHistory{};
+          touching = static_cast<std::uint8_t>(touching & ~bit);
+          continue;
+        }
+        touching |= bit;
+        const Vec3 normal = pose.rotation * touch.normal;
+        const double arm = r - 0.5 * touch.overlap;
+        const Vec3 contact_point = x + normal * arm;
+        const Vec3 wall_velocity = pose.point_velocity(contact_point);
+        const Vec3 v_rel = predicted_velocity_[i] + cross(predicted_angular_velocity_[i] * arm, normal) - wall_velocity;
+        const Vec3 w_rel = predicted_angular_velocity_[i] - pose.angular_velocity;
+        const ContactResponse c = hertz_mindlin(law, touch.overlap, normal, v_rel, w_rel, r, p.mass[i],
+                                                hist.tangential_displacement, dt);
+        hist.tangential_displacement = c.history;
+        const Vec3 ft = c.tangential_elastic + c.tangential_damping;
+        const Vec3 force = ft - c.normal * normal;
+        p.force[i] += force;
+        p.torque[i] += cross(normal, ft) * arm + c.rolling_torque;
+        load.force -= force;
+        load.moment -= cross(contact_point - pose.center, force) + c.rolling_torque;
+        wall_work += (dot(force, wall_velocity) + dot(c.rolling_torque, pose.angular_velocity)) * dt;
+        diss.normal_damping += (c.normal - c.elastic_normal) * dot(v_rel, normal) * dt;
+        diss.tangential_damping -= dot(c.tangential_damping, v_rel) * dt;
+        diss.friction_slip += c.slip_dissipation;
+        diss.rolling -= dot(c.rolling_torque, w_rel) * dt;
+        elastic += c.elastic_energy;
+        ++count;
+        max_ratio = std::max(max_ratio, touch.overlap / r);
       }
-      touching |= bit;
-      ContactKinematics kin;
-      kin.overlap = touch.overlap;
-      kin.normal = pose.rotation * touch.normal;
-      const double arm = r - 0.5 * touch.overlap;
-      const Vec3 contact_point = x + kin.normal * arm;
-      const Vec3 wall_velocity = pose.point_velocity(contact_point);
-      kin.relative_velocity =
-          predicted_velocity_[i] + cross(predicted_angular_velocity_[i] * arm, kin.normal) - wall_velocity;
-      kin.relative_angular_velocity = predicted_angular_velocity_[i] - pose.angular_velocity;
-      kin.effective_radius = r;
-      kin.effective_mass = p.mass[i];
-      const ContactForce f = evaluate_hertz_mindlin(law, kin, h, dt);
-      const Vec3 force = f.force();
-      p.force[i] += force;
-      p.torque[i] += cross(kin.normal, f.tangential()) * arm + f.rolling_torque;
-      load.force -= force;
-      load.moment -= cross(contact_point - pose.center, force) + f.rolling_torque;
-      wall_work += (dot(force, wall_velocity) + dot(f.rolling_torque, pose.angular_velocity)) * dt;
-      book(diss, f, kin.relative_velocity, kin.relative_angular_velocity, dt);
-      elastic += f.elastic_energy;
-      ++count;
-      max_ratio = std::max(max_ratio, touch.overlap / r);
+    }
+    if constexpr (kKick) {
+      p.velocity[i] += p.force[i] * (h * inverse_mass_[i]);
+      p.angular_velocity[i] += p.torque[i] * (h * inverse_inertia_[i]);
     }
   }
   ledger_.particle_wall = diss;

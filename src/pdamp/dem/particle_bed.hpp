@@ -22,6 +22,7 @@
 #include "pdamp/dem/contact_law.hpp"
 #include "pdamp/dem/energy_ledger.hpp"
 #include "pdamp/dem/neighbour_list.hpp"
+#include "pdamp/dem/pair_contacts.hpp"
 #include "pdamp/dem/particles.hpp"
 #include "pdamp/dem/rigid_motion.hpp"
 
@@ -72,13 +73,15 @@ class ParticleBed {
     bool moved;        // a sphere moved past the neighbour list's limit
   };
   Advance advance(double dt);
-  void kick(double half_dt);
   bool inside(const Vec3& local) const;
   SimulationError lost_particle(std::size_t i) const;
   void check_contained() const;
   void start_forces(double half_dt);
+  // F_{n+1}: pairs, then walls; with kKick each sphere is then kicked to v_{n+1}, w_{n+1}.
+  template <bool kKick>
   void contact_forces(double dt);
   void particle_contacts(double dt);
+  template <bool kKick>
   void wall_contacts(double dt);
 
   CavityGeometry geometry_;
@@ -98,9 +101,8 @@ class ParticleBed {
   std::size_t contact_count_ = 0;
   double max_overlap_ratio_ = 0.0;
   double r_min_ = 0.0;
-  // Set by prepare: all spheres have the same radius and mass, whose pairs then share R* and m*.
-  bool equal_spheres_ = false;
-  double pair_radius_ = 0.0, pair_mass_ = 0.0;
+  std::vector<double> inverse_mass_, inverse_inertia_;  // 1/m, 1/I, set by prepare
+  PairContactBatch pair_batch_;                         // scratch of particle_contacts
 };
 
 }  // namespace pdamp::dem

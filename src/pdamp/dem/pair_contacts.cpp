@@ -1,0 +1,88 @@
+// Sphere-sphere contacts in batches: the law in SIMD lanes, then the scatter in gather order.
+// Equations: pair_contacts.hpp and contact_law.hpp.
+#include "pdamp/dem/pair_contacts.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pdamp::dem {
+
+void PairContactBatch::flush(const ContactPairParams& law, double dt, Vec3* force, Vec3* torque,
+                             ContactHistory* histories, ContactSums& sums) {
+  const std::size_t n = size_;
+  double* const base = storage_.data();
+  const auto in = [base](Field f) -> const double* { return base + f * kCapacity; };
+  const auto out = [base](Field f) -> double* { return base + f * kCapacity; };
+  const double *__restrict dx = in(kDx), *__restrict dy = in(kDy), *__restrict dz = in(kDz);
+  const double *__restrict ri = in(kRi), *__restrict rj = in(kRj), *__restrict mi = in(kMi), *__restrict mj = in(kMj);
+  const double *__restrict vx = in(kVx), *__restrict vy = in(kVy), *__restrict vz = in(kVz);
+  const double *__restrict wix = in(kWix), *__restrict wiy = in(kWiy), *__restrict wiz = in(kWiz);
+  const double *__restrict wjx = in(kWjx), *__restrict wjy = in(kWjy), *__restrict wjz = in(kWjz);
+  double *__restrict hx = out(kHx), *__restrict hy = out(kHy), *__restrict hz = out(kHz);
+  double *__restrict fx = out(kFx), *__restrict fy = out(kFy), *__restrict fz = out(kFz);
+  double *__restrict tix = out(kTix), *__restrict tiy = out(kTiy), *__restrict tiz = out(kTiz);
+  double *__restrict tjx = out(kTjx), *__restrict tjy = out(kTjy), *__restrict tjz = out(kTjz);
+
+  double *__restrict pn = out(kNormalPower), *__restrict pt = out(kTangentialPower), *__restrict pr = out(kRollingPower);
+  double *__restrict ps = out(kSlip), *__restrict pe = out(kElastic), *__restrict po = out(kOverlapRatio);
+
+  // Pass 2: the law, lane by lane (no sums across lanes: the ledger is summed in pass 3, in order).
+  const ContactPairParams params = law;  // a copy: the stores below cannot change it
+  for (std::size_t c = 0; c < n; ++c) {
+    const Vec3 d{dx[c], dy[c], dz[c]};
+    const double dist = std::sqrt(norm2(d));
+    const Vec3 normal = d * (1.0 / dist);
+    const double delta = ri[c] + rj[c] - dist;
+    const double arm_i = ri[c] - 0.5 * delta, arm_j = rj[c] - 0.5 * delta;
+    const Vec3 w_i{wix[c], wiy[c], wiz[c]}, w_j{wjx[c], wjy[c], wjz[c]};
+    const Vec3 v_rel = Vec3{vx[c], vy[c], vz[c]} + cross(w_i * arm_i + w_j * arm_j, normal);
+    const Vec3 w_rel = w_i - w_j;
+    const double r_star = ri[c] * rj[c] / (ri[c] + rj[c]);
+    const double m_star = mi[c] * mj[c] / (mi[c] + mj[c]);
+    const ContactResponse r =
+        hertz_mindlin(params, delta, normal, v_rel, w_rel, r_star, m_star, Vec3{hx[c], hy[c], hz[c]}, dt);
+    const Vec3 ft = r.tangential_elastic + r.tangential_damping;
+    const Vec3 f = ft - r.normal * normal;
+    const Vec3 nxt = cross(normal, ft);
+    const Vec3 t_i = nxt * arm_i + r.rolling_torque, t_j = nxt * arm_j - r.rolling_torque;
+    fx[c] = f.x, fy[c] = f.y, fz[c] = f.z;
+    tix[c] = t_i.x, tiy[c] = t_i.y, tiz[c] = t_i.z;
+    tjx[c] = t_j.x, tjy[c] = t_j.y, tjz[c] = t_j.z;
+    hx[c] = r.history.x, hy[c] = r.history.y, hz[c] = r.history.z;
+    pn[c] = (r.normal - r.elastic_normal) * dot(v_rel, normal);
+    pt[c] = -dot(r.tangential_damping, v_rel);
+    pr[c] = -dot(r.rolling_torque, w_rel);
+    ps[c] = r.slip_dissipation;
+    pe[c] = r.elastic_energy;
+    po[c] = delta / std::min(ri[c], rj[c]);
+  }
+
+  // Pass 3: scatter and ledger sums, in gather order. Dissipated powers are multiplied by dt once.
+  double normal_power = 0.0, tangential_power = 0.0, rolling_power = 0.0, slip = 0.0, elastic = 0.0;
+  double max_ratio = sums.max_overlap_ratio;
+  for (std::size_t c = 0; c < n; ++c) {
+    normal_power += pn[c];
+    tangential_power += pt[c];
+    rolling_power += pr[c];
+    slip += ps[c];
+    elastic += pe[c];
+    max_ratio = std::max(max_ratio, po[c]);
+    const std::uint32_t i = pair_i_[c], j = pair_j_[c];
+    const Vec3 f{fx[c], fy[c], fz[c]};
+    force[i] += f;
+    force[j] -= f;
+    torque[i] += Vec3{tix[c], tiy[c], tiz[c]};
+    torque[j] += Vec3{tjx[c], tjy[c], tjz[c]};
+    histories[slot_[c]].tangential_displacement = {hx[c], hy[c], hz[c]};
+  }
+  sums.dissipation.normal_damping += normal_power * dt;
+  sums.dissipation.tangential_damping += tangential_power * dt;
+  sums.dissipation.friction_slip += slip;
+  sums.dissipation.rolling += rolling_power * dt;
+  sums.elastic_energy += elastic;
+  sums.max_overlap_ratio = max_ratio;
+  sums.count += n;
+  size_ = 0;
+}
+
+}  // namespace pdamp::dem
