@@ -83,11 +83,16 @@ inline WallTouch CavityGeometry::touch(const Vec3& p, double r, int face) const 
   return {r - (half_.z - s * p.z), Vec3{0.0, 0.0, s}};
 }
 
-// r - d <= 0 exactly when r <= d, and of two opposite faces the nearer one is at d = h - |p|.
+// r - d <= 0 exactly when r <= d, and of two opposite faces the nearer one is at d = h - |p|;
+// the lateral face of the cylinder is clear when sqrt(x^2 + y^2) <= R_c - r, tested squared.
+// Branch-free like contains() (both shapes computed, one selected).
 inline bool CavityGeometry::clear_of_faces(const Vec3& p, double r) const {
-  if (shape_ == CavityShape::Box)
-    return r <= half_.x - std::abs(p.x) && r <= half_.y - std::abs(p.y) && r <= half_.z - std::abs(p.z);
-  return r <= half_.x - std::hypot(p.x, p.y) && r <= half_.z - std::abs(p.z);
+  const bool axial = r <= half_.z - std::abs(p.z);
+  const bool box_xy = (r <= half_.x - std::abs(p.x)) & (r <= half_.y - std::abs(p.y));
+  const double lateral = half_.x - r;
+  const bool round = (lateral >= 0.0) & (p.x * p.x + p.y * p.y <= lateral * lateral);
+  const bool box = shape_ == CavityShape::Box;
+  return axial & ((box & box_xy) | (!box & round));
 }
 
 // d = h - s p for the face of sign s: h + p for the lower face, h - p for the upper one.
@@ -99,10 +104,15 @@ inline unsigned CavityGeometry::touched_faces(const Vec3& p, double r) const {
          unsigned{r > half_.z - p.z} << 2;
 }
 
+// Both shapes' tests are computed and one selected, with no short-circuit, so that the step's
+// pass over the spheres can be vectorised; a non-finite position fails every comparison.
 inline bool CavityGeometry::contains(const Vec3& p, double tol) const {
-  if (shape_ == CavityShape::Box)
-    return std::abs(p.x) <= half_.x + tol && std::abs(p.y) <= half_.y + tol && std::abs(p.z) <= half_.z + tol;
-  return std::hypot(p.x, p.y) <= half_.x + tol && std::abs(p.z) <= half_.z + tol;
+  const double hx = half_.x + tol, hy = half_.y + tol, hz = half_.z + tol;
+  const bool axial = std::abs(p.z) <= hz;
+  const bool box_xy = (std::abs(p.x) <= hx) & (std::abs(p.y) <= hy);
+  const bool round = (hx >= 0.0) & (p.x * p.x + p.y * p.y <= hx * hx);  // squared: no root
+  const bool box = shape_ == CavityShape::Box;
+  return axial & ((box & box_xy) | (!box & round));
 }
 
 // Rest orientation of a cavity whose local z axis is `axis`, rolled by `roll` rad about it.

@@ -29,7 +29,9 @@ class NeighbourList {
   // while tracks(n), moved_too_far(i, x) is the test of particle i at x, and `moved` is whether
   // any particle failed it; without tracks(n) the list is rebuilt whatever `moved` says.
   bool tracks(std::size_t n) const { return valid_ && reference_.size() == n; }
-  bool moved_too_far(std::size_t i, const Vec3& x) const { return norm2(x - reference_[i]) > 0.25 * skin_ * skin_; }
+  bool moved_too_far(std::size_t i, const Vec3& x) const { return norm2(x - reference_[i]) > displacement_limit2(); }
+  double displacement_limit2() const { return 0.25 * skin_ * skin_; }  // (s/2)^2
+  const Vec3* reference_positions() const { return reference_.data(); }  // at the last build
   bool update(const std::vector<Vec3>& position, const std::vector<double>& radius, bool moved);
   void rebuild(const std::vector<Vec3>& position, const std::vector<double>& radius);
 

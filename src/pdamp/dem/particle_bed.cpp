@@ -37,12 +37,12 @@ void ParticleBed::prepare(const RigidPose& pose, double dt) {
   }
   check_contained();
   start_forces(0.0);  // F_n is not known yet: v* = v
-  contact_forces<false>(dt);
+  near_wall_.assign(n, 1);  // not tested yet: the wall loop tests every sphere
+  contact_forces(dt);
 }
 
-inline bool ParticleBed::inside(const Vec3& local) const {
-  return geometry_.contains(local) && std::isfinite(local.x + local.y + local.z);
-}
+// Inside the cavity (a non-finite position is not: it fails every comparison of contains()).
+inline bool ParticleBed::inside(const Vec3& local) const { return geometry_.contains(local); }
 
 // One central-difference step, in the order the physics happens (advance() does the first
 // four in one pass over the spheres).
@@ -51,7 +51,8 @@ void ParticleBed::step(double dt, const RigidPose& pose_next) {
   const Advance a = advance(dt);              // v_{n+1/2}, x_{n+1}, v*, w*; containment, displacement
   if (a.lost < particles_.size()) throw lost_particle(a.lost);  // a lost sphere stops the run
   neighbours_.update(particles_.position, particles_.radius, a.moved);  // rebuild past skin/2
-  contact_forces<true>(dt);                   // F_{n+1}, wall load, ledger; then v_{n+1}, w_{n+1}
+  contact_forces(dt);                         // F_{n+1}, wall load, ledger
+  kick(0.5 * dt);                             // v_{n+1}, w_{n+1}
   ++steps_;
 }
 
@@ -60,35 +61,91 @@ void ParticleBed::step(double dt, const RigidPose& pose_next) {
 // contact loops, the containment test at the pose of t_{n+1} and the neighbour list's
 // displacement test. The same operations as the separate passes, in one: bit for bit alike.
 ParticleBed::Advance ParticleBed::advance(double dt) {
-  Particles& p = particles_;
-  const std::size_t n = p.size();
+  const std::size_t n = particles_.size();
   predicted_velocity_.resize(n);
   predicted_angular_velocity_.resize(n);
-  const double h = 0.5 * dt;
+  near_wall_.resize(n);
   const bool predict = forces_valid_;  // else F_n is not known: v* = v_{n+1/2}
   forces_valid_ = true;
-  const Mat3 to_local = pose_.rotation.transposed();
-  const Vec3 center = pose_.center;
-  const bool tracked = neighbours_.tracks(n);
-  Advance a{n, false};
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 f = p.force[i], t = p.torque[i];
-    const double m = p.mass[i];
-    const double hm = h * inverse_mass_[i], hi = h * inverse_inertia_[i];
-    const Vec3 v = p.velocity[i] + f * hm;
-    const Vec3 w = p.angular_velocity[i] + t * hi;
-    const Vec3 x = p.position[i] + v * dt;
-    p.velocity[i] = v;
-    p.angular_velocity[i] = w;
-    p.position[i] = x;
-    predicted_velocity_[i] = v + f * (predict ? hm : 0.0);  // 0 / m = 0
-    predicted_angular_velocity_[i] = w + t * (predict ? hi : 0.0);
-    p.force[i] = gravity_ * m;
-    p.torque[i] = {};
-    if (!inside(to_local * (x - center)) && a.lost == n) a.lost = i;
-    if (tracked && neighbours_.moved_too_far(i, x)) a.moved = true;
-  }
+  const bool tracked = neighbours_.tracks(n);  // else the list is rebuilt anyway
+  Advance a{n, !tracked};
+  const bool outside = tracked ? advance_pass<true>(dt, predict, a.moved) : advance_pass<false>(dt, predict, a.moved);
+  if (outside)  // rare: find the first sphere outside, by the same test
+    for (std::size_t i = 0; i < n && a.lost == n; ++i)
+      if (!inside(pose_.rotation.transposed() * (particles_.position[i] - pose_.center))) a.lost = i;
   return a;
+}
+
+// The loop of advance(), free of branches on the sphere so that it can be vectorised: the
+// containment and displacement tests are or-ed over all spheres. Returns whether any sphere is
+// outside the cavity; sets `moved` when one moved past the neighbour list's limit (kTrack);
+// marks the spheres that may touch a wall (near_wall_) for the wall loop.
+template <bool kTrack>
+bool ParticleBed::advance_pass(double dt, bool predict, bool& moved) {
+  Particles& p = particles_;
+  const std::size_t n = p.size();
+  Vec3* __restrict x = p.position.data();
+  Vec3* __restrict v = p.velocity.data();
+  Vec3* __restrict w = p.angular_velocity.data();
+  Vec3* __restrict f = p.force.data();
+  Vec3* __restrict t = p.torque.data();
+  Vec3* __restrict vp = predicted_velocity_.data();
+  Vec3* __restrict wp = predicted_angular_velocity_.data();
+  const double* __restrict mass = p.mass.data();
+  const double* __restrict radius = p.radius.data();
+  std::uint8_t* __restrict near_wall = near_wall_.data();
+  const double* __restrict inv_m = inverse_mass_.data();
+  const double* __restrict inv_i = inverse_inertia_.data();
+  const Vec3* __restrict reference = kTrack ? neighbours_.reference_positions() : nullptr;
+  const double h = 0.5 * dt;
+  const double predict_scale = predict ? 1.0 : 0.0;
+  const double limit2 = neighbours_.displacement_limit2();
+  const Mat3 to_local = pose_.rotation.transposed();
+  const Vec3 center = pose_.center, g = gravity_;
+  const CavityGeometry geometry = geometry_;
+  int outside = 0, too_far = 0;
+#pragma GCC ivdep  // the arrays are distinct (restrict on locals is not enough for GCC's alias test)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double hm = h * inv_m[i], hi = h * inv_i[i];
+    const Vec3 fi = f[i], ti = t[i];
+    const Vec3 vi = v[i] + fi * hm;
+    const Vec3 wi = w[i] + ti * hi;
+    const Vec3 xi = x[i] + vi * dt;
+    const Vec3 vpi = vi + fi * (hm * predict_scale), wpi = wi + ti * (hi * predict_scale);
+    const Vec3 gi = g * mass[i];
+    // Component stores (a whole-struct store is one statement the vectoriser does not split).
+    v[i].x = vi.x, v[i].y = vi.y, v[i].z = vi.z;
+    w[i].x = wi.x, w[i].y = wi.y, w[i].z = wi.z;
+    x[i].x = xi.x, x[i].y = xi.y, x[i].z = xi.z;
+    vp[i].x = vpi.x, vp[i].y = vpi.y, vp[i].z = vpi.z;
+    wp[i].x = wpi.x, wp[i].y = wpi.y, wp[i].z = wpi.z;
+    f[i].x = gi.x, f[i].y = gi.y, f[i].z = gi.z;
+    t[i].x = 0.0, t[i].y = 0.0, t[i].z = 0.0;
+    const Vec3 local = to_local * (xi - center);
+    outside |= !geometry.contains(local);
+    near_wall[i] = !geometry.clear_of_faces(local, radius[i]);
+    if constexpr (kTrack) too_far |= norm2(xi - reference[i]) > limit2;
+  }
+  moved = moved || too_far != 0;
+  return outside != 0;
+}
+
+// v_{n+1} = v_{n+1/2} + F_{n+1}/m h, w likewise (vectorised: component stores, distinct arrays).
+void ParticleBed::kick(double h) {
+  Particles& p = particles_;
+  const std::size_t n = p.size();
+  Vec3* __restrict v = p.velocity.data();
+  Vec3* __restrict w = p.angular_velocity.data();
+  const Vec3* __restrict f = p.force.data();
+  const Vec3* __restrict t = p.torque.data();
+  const double* __restrict inv_m = inverse_mass_.data();
+  const double* __restrict inv_i = inverse_inertia_.data();
+#pragma GCC ivdep
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 vi = v[i] + f[i] * (h * inv_m[i]), wi = w[i] + t[i] * (h * inv_i[i]);
+    v[i].x = vi.x, v[i].y = vi.y, v[i].z = vi.z;
+    w[i].x = wi.x, w[i].y = wi.y, w[i].z = wi.z;
+  }
 }
 
 SimulationError ParticleBed::lost_particle(std::size_t i) const {
@@ -121,14 +178,13 @@ void ParticleBed::start_forces(double h) {
   forces_valid_ = true;
 }
 
-template <bool kKick>
 void ParticleBed::contact_forces(double dt) {
   wall_load_ = {};
   elastic_energy_ = 0.0;
   contact_count_ = 0;
   max_overlap_ratio_ = 0.0;
   particle_contacts(dt);
-  wall_contacts<kKick>(dt);
+  wall_contacts(dt);
 }
 
 namespace {
@@ -183,9 +239,6 @@ void ParticleBed::particle_contacts(double dt) {
   max_overlap_ratio_ = sums.max_overlap_ratio;
 }
 
-// The wall contacts of every sphere, then (kKick) its kick to v_{n+1}, w_{n+1}: its force is
-// complete once its wall contacts are added, as the pair contacts came first.
-template <bool kKick>
 void ParticleBed::wall_contacts(double dt) {
   Particles& p = particles_;
   // Locals, as in particle_contacts: the stores into p.force and p.torque could alias members.
@@ -201,16 +254,15 @@ void ParticleBed::wall_contacts(double dt) {
   double max_ratio = max_overlap_ratio_;
   const int faces = geometry.face_count();
   const std::size_t n = p.size();
-  const double h = 0.5 * dt;
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 x = p.position[i];
-    const Vec3 local = to_local * (x - pose.center);
-    const double r = p.radius[i];
     // wall_touching_[i] marks the faces whose history may be non-zero: only those and the faces
-    // the sphere touches now are visited. A sphere away from the walls (most of them) is
-    // dismissed with one test per axis and reads or writes no history.
+    // the sphere touches now are visited. A sphere away from the walls (most of them: advance()
+    // found it clear of all faces, near_wall_[i] = 0) reads or writes no history.
     std::uint8_t& touching = wall_touching_[i];
-    if (touching != 0 || !geometry.clear_of_faces(local, r)) {
+    if ((touching | near_wall_[i]) != 0) {
+      const Vec3 x = p.position[i];
+      const Vec3 local = to_local * (x - pose.center);
+      const double r = p.radius[i];
       for (unsigned todo = geometry.touched_faces(local, r) | touching; todo != 0; todo &= todo - 1) {
         const int face = std::countr_zero(todo);
         const WallTouch touch = geometry.touch(local, r, face);
@@ -246,10 +298,6 @@ void ParticleBed::wall_contacts(double dt) {
         ++count;
         max_ratio = std::max(max_ratio, touch.overlap / r);
       }
-    }
-    if constexpr (kKick) {
-      p.velocity[i] += p.force[i] * (h * inverse_mass_[i]);
-      p.angular_velocity[i] += p.torque[i] * (h * inverse_inertia_[i]);
     }
   }
   ledger_.particle_wall = diss;

@@ -73,15 +73,15 @@ class ParticleBed {
     bool moved;        // a sphere moved past the neighbour list's limit
   };
   Advance advance(double dt);
+  template <bool kTrack>
+  bool advance_pass(double dt, bool predict, bool& moved);
   bool inside(const Vec3& local) const;
   SimulationError lost_particle(std::size_t i) const;
   void check_contained() const;
   void start_forces(double half_dt);
-  // F_{n+1}: pairs, then walls; with kKick each sphere is then kicked to v_{n+1}, w_{n+1}.
-  template <bool kKick>
+  void kick(double half_dt);
   void contact_forces(double dt);
   void particle_contacts(double dt);
-  template <bool kKick>
   void wall_contacts(double dt);
 
   CavityGeometry geometry_;
@@ -94,6 +94,7 @@ class ParticleBed {
   bool forces_valid_ = false;                 // force/torque hold F_n (for the predictor)
   std::vector<ContactHistory> wall_history_;  // particle-major, face_count() per particle
   std::vector<std::uint8_t> wall_touching_;   // per particle: bit k set while face k's history is live
+  std::vector<std::uint8_t> near_wall_;       // per particle: 1 unless advance() found it clear of all faces
   double elastic_energy_ = 0.0;               // stored in all contacts at the last evaluation
   WallLoad wall_load_;
   EnergyLedger ledger_;
