@@ -7,8 +7,8 @@
 
 namespace pdamp::dem {
 
-void PairContactBatch::flush(const ContactPairParams& law, double dt, Vec3* force, Vec3* torque,
-                             ContactHistory* histories, ContactSums& sums) {
+template <bool kUniform>
+void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs& uniform, double dt) {
   const std::size_t n = size_;
   double* const base = storage_.data();
   const auto in = [base](Field f) -> const double* { return base + f * kCapacity; };
@@ -37,8 +37,9 @@ void PairContactBatch::flush(const ContactPairParams& law, double dt, Vec3* forc
     const Vec3 w_i{wix[c], wiy[c], wiz[c]}, w_j{wjx[c], wjy[c], wjz[c]};
     const Vec3 v_rel = Vec3{vx[c], vy[c], vz[c]} + cross(w_i * arm_i + w_j * arm_j, normal);
     const Vec3 w_rel = w_i - w_j;
-    const double r_star = ri[c] * rj[c] / (ri[c] + rj[c]);
-    const double m_star = mi[c] * mj[c] / (mi[c] + mj[c]);
+    // Equal spheres share R* and m* (no divisions); else they are formed per pair.
+    const double r_star = kUniform ? uniform.radius : ri[c] * rj[c] / (ri[c] + rj[c]);
+    const double m_star = kUniform ? uniform.mass : mi[c] * mj[c] / (mi[c] + mj[c]);
     const ContactResponse r =
         hertz_mindlin(params, delta, normal, v_rel, w_rel, r_star, m_star, Vec3{hx[c], hy[c], hz[c]}, dt);
     const Vec3 ft = r.tangential_elastic + r.tangential_damping;
@@ -54,19 +55,46 @@ void PairContactBatch::flush(const ContactPairParams& law, double dt, Vec3* forc
     pr[c] = -dot(r.rolling_torque, w_rel);
     ps[c] = r.slip_dissipation;
     pe[c] = r.elastic_energy;
-    po[c] = delta / std::min(ri[c], rj[c]);
+    po[c] = delta / (kUniform ? uniform.smaller_radius : std::min(ri[c], rj[c]));
   }
 
-  // Pass 3: scatter and ledger sums, in gather order. Dissipated powers are multiplied by dt once.
-  double normal_power = 0.0, tangential_power = 0.0, rolling_power = 0.0, slip = 0.0, elastic = 0.0;
+}
+
+void PairContactBatch::flush(const ContactPairParams& law, const UniformPairs* uniform, double dt, Vec3* force,
+                             Vec3* torque, ContactHistory* histories, ContactSums& sums) {
+  if (uniform != nullptr)
+    law_pass<true>(law, *uniform, dt);
+  else
+    law_pass<false>(law, UniformPairs{}, dt);
+  const std::size_t n = size_;
+  const double* const base = storage_.data();
+  const auto in = [base](Field f) { return base + f * kCapacity; };
+  const double *__restrict hx = in(kHx), *__restrict hy = in(kHy), *__restrict hz = in(kHz);
+  const double *__restrict fx = in(kFx), *__restrict fy = in(kFy), *__restrict fz = in(kFz);
+  const double *__restrict tix = in(kTix), *__restrict tiy = in(kTiy), *__restrict tiz = in(kTiz);
+  const double *__restrict tjx = in(kTjx), *__restrict tjy = in(kTjy), *__restrict tjz = in(kTjz);
+
+  // Ledger sums in kLanes interleaved partial sums (lane l takes contacts l, l + kLanes, ...),
+  // added up in a fixed order at the end: vectorisable, and the same result for the same batch.
+  constexpr std::size_t kLanes = 8;
+  constexpr int kSums = 5;
+  constexpr Field kSummed[kSums] = {kNormalPower, kTangentialPower, kRollingPower, kSlip, kElastic};
+  double total[kSums];
+  for (int q = 0; q < kSums; ++q) {
+    const double* __restrict x = in(kSummed[q]);
+    double lane[kLanes] = {};
+    std::size_t c = 0;
+    for (; c + kLanes <= n; c += kLanes)
+      for (std::size_t l = 0; l < kLanes; ++l) lane[l] += x[c + l];
+    for (std::size_t l = 0; c < n; ++c, ++l) lane[l] += x[c];
+    total[q] = ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
+  }
+  const double* __restrict ratio = in(kOverlapRatio);
   double max_ratio = sums.max_overlap_ratio;
+  for (std::size_t c = 0; c < n; ++c) max_ratio = std::max(max_ratio, ratio[c]);
+
+  // Pass 3: scatter, in gather order.
   for (std::size_t c = 0; c < n; ++c) {
-    normal_power += pn[c];
-    tangential_power += pt[c];
-    rolling_power += pr[c];
-    slip += ps[c];
-    elastic += pe[c];
-    max_ratio = std::max(max_ratio, po[c]);
     const std::uint32_t i = pair_i_[c], j = pair_j_[c];
     const Vec3 f{fx[c], fy[c], fz[c]};
     force[i] += f;
@@ -75,11 +103,12 @@ void PairContactBatch::flush(const ContactPairParams& law, double dt, Vec3* forc
     torque[j] += Vec3{tjx[c], tjy[c], tjz[c]};
     histories[slot_[c]].tangential_displacement = {hx[c], hy[c], hz[c]};
   }
-  sums.dissipation.normal_damping += normal_power * dt;
-  sums.dissipation.tangential_damping += tangential_power * dt;
-  sums.dissipation.friction_slip += slip;
-  sums.dissipation.rolling += rolling_power * dt;
-  sums.elastic_energy += elastic;
+  // Dissipated powers times dt, once per batch.
+  sums.dissipation.normal_damping += total[0] * dt;
+  sums.dissipation.tangential_damping += total[1] * dt;
+  sums.dissipation.rolling += total[2] * dt;
+  sums.dissipation.friction_slip += total[3];
+  sums.elastic_energy += total[4];
   sums.max_overlap_ratio = max_ratio;
   sums.count += n;
   size_ = 0;

@@ -8,11 +8,11 @@
 //   2. law (flush): for every contact in the batch, the same arithmetic in every lane
 //        dist = |d|, n = d / dist, delta = r_i + r_j - dist, arms a_i = r_i - delta/2, a_j = r_j - delta/2,
 //        v_rel = v_i - v_j + (w_i a_i + w_j a_j) x n,  w_rel = w_i - w_j,
-//        R* = r_i r_j / (r_i + r_j),  m* = m_i m_j / (m_i + m_j),
+//        R* = r_i r_j / (r_i + r_j),  m* = m_i m_j / (m_i + m_j)  (shared when all spheres are equal),
 //        the Hertz-Mindlin response (contact_law.hpp), F on i = -F_n n + F_t,
 //        T_i = a_i n x F_t + T_r,  T_j = a_j n x F_t - T_r;
-//      and the ledger sums over the batch (dissipated power by mechanism times dt, stored energy,
-//      largest delta / min(r_i, r_j));
+//      then the ledger sums over the batch (dissipated power by mechanism times dt, stored energy,
+//      largest delta / min(r_i, r_j)), in eight interleaved partial sums added in a fixed order;
 //   3. scatter (flush): F and T added to both spheres and the histories written back, in the
 //      order the pairs were gathered, so that a serial run is bitwise repeatable.
 // A batch of 128 contacts (about 30 kB) stays in the L1 cache between the passes.
@@ -33,6 +33,13 @@ struct ContactSums {
   double elastic_energy = 0.0;  // J
   double max_overlap_ratio = 0.0;
   std::size_t count = 0;
+};
+
+// R*, m* and min(r_i, r_j) of every pair when all spheres are equal (the usual bed).
+struct UniformPairs {
+  double radius = 0.0;          // R* = r / 2
+  double mass = 0.0;            // m* = m / 2
+  double smaller_radius = 0.0;  // r
 };
 
 class PairContactBatch {
@@ -62,10 +69,14 @@ class PairContactBatch {
 
   // Evaluates the queued contacts, adds their forces and torques to the spheres, writes their
   // histories back into `histories` (indexed by slot), adds to `sums`, and empties the batch.
-  void flush(const ContactPairParams& law, double dt, Vec3* force, Vec3* torque, ContactHistory* histories,
-             ContactSums& sums);
+  // `uniform`: the shared pair values when all spheres are equal, else null.
+  void flush(const ContactPairParams& law, const UniformPairs* uniform, double dt, Vec3* force, Vec3* torque,
+             ContactHistory* histories, ContactSums& sums);
 
  private:
+  template <bool kUniform>
+  void law_pass(const ContactPairParams& law, const UniformPairs& uniform, double dt);
+
   // Inputs (gathered), then outputs (written by the law, read by the scatter).
   enum Field : int {
     kDx, kDy, kDz, kRi, kRj, kMi, kMj, kVx, kVy, kVz, kWix, kWiy, kWiz, kWjx, kWjy, kWjz, kHx, kHy, kHz,

@@ -21,6 +21,12 @@ void ParticleBed::prepare(const RigidPose& pose, double dt) {
   // Skin: a fifth of the smallest radius keeps rebuilds rare at typical speeds while the list
   // stays short (about 1.6 candidate pairs per contact in a settled bed).
   neighbours_.set_skin(0.2 * r_min_);
+  // Equal spheres (the usual bed): R*, m* shared by all pairs, computed once.
+  const auto& r = particles_.radius;
+  const auto& m = particles_.mass;
+  equal_spheres_ = n > 0 && std::all_of(r.begin(), r.end(), [&](double ri) { return ri == r[0]; }) &&
+                   std::all_of(m.begin(), m.end(), [&](double mi) { return mi == m[0]; });
+  if (equal_spheres_) uniform_pairs_ = {r[0] * r[0] / (r[0] + r[0]), m[0] * m[0] / (m[0] + m[0]), r[0]};
   // 1/m and 1/I for the kicks (multiplications in the step instead of divisions).
   inverse_mass_.resize(n);
   inverse_inertia_.resize(n);
@@ -213,6 +219,7 @@ void ParticleBed::particle_contacts(double dt) {
   const ContactPairParams law = contacts_.particle_particle;
   ContactSums sums{ledger_.particle_particle, elastic_energy_, max_overlap_ratio_, contact_count_};
   PairContactBatch& batch = pair_batch_;
+  const UniformPairs* uniform = equal_spheres_ ? &uniform_pairs_ : nullptr;
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 xi = x[i], vi = v[i], wi = w[i];
@@ -229,10 +236,10 @@ void ParticleBed::particle_contacts(double dt) {
       }
       batch.add(static_cast<std::uint32_t>(i), j, k, d, ri, rj, mi, mass[j], vi - v[j], wi, w[j],
                 hist[k].tangential_displacement);
-      if (batch.full()) batch.flush(law, dt, force_on, torque_on, hist, sums);
+      if (batch.full()) batch.flush(law, uniform, dt, force_on, torque_on, hist, sums);
     }
   }
-  batch.flush(law, dt, force_on, torque_on, hist, sums);
+  batch.flush(law, uniform, dt, force_on, torque_on, hist, sums);
   ledger_.particle_particle = sums.dissipation;
   elastic_energy_ = sums.elastic_energy;
   contact_count_ = sums.count;

@@ -104,6 +104,8 @@ class ParticleBed {
   double r_min_ = 0.0;
   std::vector<double> inverse_mass_, inverse_inertia_;  // 1/m, 1/I, set by prepare
   PairContactBatch pair_batch_;                         // scratch of particle_contacts
+  bool equal_spheres_ = false;                          // set by prepare: all radii and masses equal
+  UniformPairs uniform_pairs_;                          // their R*, m*
 };
 
 }  // namespace pdamp::dem
