@@ -43,6 +43,7 @@ TEST(NeighbourList, RebuildsOnlyPastHalfSkinAndKeepsHistory) {
   EXPECT_TRUE(nl.update(x, r));
   ASSERT_EQ(nl.pair_count(), 1u);
   nl.histories()[0].tangential_displacement = {0, 1e-7, 0};
+  nl.history_marks()[0] = 1;  // the mark travels with its history
   x[2].x -= 0.00019;  // below skin/2: no rebuild
   EXPECT_FALSE(nl.update(x, r));
   x[2].x -= 0.00002;  // past skin/2 in total: rebuild, history of (0,1) kept
@@ -56,6 +57,9 @@ TEST(NeighbourList, RebuildsOnlyPastHalfSkinAndKeepsHistory) {
   ASSERT_EQ(nl.pair_count(), 2u);
   EXPECT_EQ(nl.histories()[0].tangential_displacement.y, 1e-7);
   EXPECT_EQ(nl.histories()[1].tangential_displacement.y, 0.0);
+  ASSERT_EQ(nl.history_marks().size(), 2u);
+  EXPECT_EQ(nl.history_marks()[0], 1);
+  EXPECT_EQ(nl.history_marks()[1], 0);
 }
 
 }  // namespace

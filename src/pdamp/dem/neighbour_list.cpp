@@ -26,10 +26,12 @@ void NeighbourList::rebuild(const std::vector<Vec3>& x, const std::vector<double
   new_offsets_.assign(n + 1, 0);
   new_neighbours_.clear();
   new_histories_.clear();
+  new_marks_.clear();
   if (n == 0) {
     offsets_.swap(new_offsets_);
     neighbours_.clear();
     histories_.clear();
+    marks_.clear();
     return;
   }
   // Cell grid over the bounding box.
@@ -106,14 +108,17 @@ void NeighbourList::rebuild(const std::vector<Vec3>& x, const std::vector<double
     const std::uint32_t old_end = i < rows() ? offsets_[i + 1] : 0;
     for (std::uint32_t j : row) {
       while (old < old_end && neighbours_[old] < j) ++old;
+      const bool kept = old < old_end && neighbours_[old] == j;
       new_neighbours_.push_back(j);
-      new_histories_.push_back(old < old_end && neighbours_[old] == j ? histories_[old] : ContactHistory{});
+      new_histories_.push_back(kept ? histories_[old] : ContactHistory{});
+      new_marks_.push_back(kept ? marks_[old] : std::uint8_t{0});
     }
     new_offsets_[i + 1] = static_cast<std::uint32_t>(new_neighbours_.size());
   }
   offsets_.swap(new_offsets_);
   neighbours_.swap(new_neighbours_);
   histories_.swap(new_histories_);
+  marks_.swap(new_marks_);
 }
 
 }  // namespace pdamp::dem

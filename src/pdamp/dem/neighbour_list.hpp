@@ -41,6 +41,9 @@ class NeighbourList {
   const std::vector<std::uint32_t>& neighbours() const { return neighbours_; }
   std::vector<ContactHistory>& histories() { return histories_; }
   const std::vector<ContactHistory>& histories() const { return histories_; }
+  // Per slot, 1 when its history may be non-zero (set by whoever writes a history, cleared with
+  // it): a pair that is apart and marked 0 needs no look at its history. Kept across rebuilds.
+  std::vector<std::uint8_t>& history_marks() { return marks_; }
   std::size_t pair_count() const { return neighbours_.size(); }
   std::uint64_t build_count() const { return builds_; }
 
@@ -51,9 +54,11 @@ class NeighbourList {
   std::vector<Vec3> reference_;  // positions at the last build
   std::vector<std::uint32_t> offsets_, neighbours_;
   std::vector<ContactHistory> histories_;
+  std::vector<std::uint8_t> marks_;
   // Scratch, kept to avoid allocation per build.
   std::vector<std::uint32_t> cell_start_, cell_items_, new_offsets_, new_neighbours_;
   std::vector<ContactHistory> new_histories_;
+  std::vector<std::uint8_t> new_marks_;
 };
 
 }  // namespace pdamp::dem

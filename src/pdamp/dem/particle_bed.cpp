@@ -193,22 +193,22 @@ void ParticleBed::contact_forces(double dt) {
   wall_contacts(dt);
 }
 
-namespace {
-// Resets the history of a pair that is not in contact. Most listed pairs are apart and their
-// history is already zero: testing the bits (a read) instead of storing zeros (a write per pair
-// and step) gives the same state for less memory traffic.
-inline void clear_history(ContactHistory& h) {
-  const Vec3& t = h.tangential_displacement;
-  if ((std::bit_cast<std::uint64_t>(t.x) | std::bit_cast<std::uint64_t>(t.y) | std::bit_cast<std::uint64_t>(t.z)) != 0)
-    h = ContactHistory{};
+void ParticleBed::particle_contacts(double dt) {
+  if (equal_spheres_)
+    particle_contacts_pass<true>(dt);
+  else
+    particle_contacts_pass<false>(dt);
 }
 
-}  // namespace
-
-void ParticleBed::particle_contacts(double dt) {
+// The gather pass over the listed pairs (pair_contacts.hpp): a touching pair goes into the batch,
+// which is evaluated whenever it is full; a pair apart has its history cleared, read only when
+// marked. kUniform: equal spheres, one contact distance for all pairs.
+template <bool kUniform>
+void ParticleBed::particle_contacts_pass(double dt) {
   const Particles& p = particles_;
   const std::uint32_t* nbr = neighbours_.neighbours().data();
   ContactHistory* hist = neighbours_.histories().data();
+  std::uint8_t* mark = neighbours_.history_marks().data();
   const Vec3* x = p.position.data();
   const double* radius = p.radius.data();
   const double* mass = p.mass.data();
@@ -219,7 +219,8 @@ void ParticleBed::particle_contacts(double dt) {
   const ContactPairParams law = contacts_.particle_particle;
   ContactSums sums{ledger_.particle_particle, elastic_energy_, max_overlap_ratio_, contact_count_};
   PairContactBatch& batch = pair_batch_;
-  const UniformPairs* uniform = equal_spheres_ ? &uniform_pairs_ : nullptr;
+  const UniformPairs* uniform = kUniform ? &uniform_pairs_ : nullptr;
+  const double r0 = uniform_pairs_.smaller_radius, reach2 = 4.0 * r0 * r0;  // (2 r)^2
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 xi = x[i], vi = v[i], wi = w[i];
@@ -228,13 +229,17 @@ void ParticleBed::particle_contacts(double dt) {
     for (std::uint32_t k = neighbours_.row_begin(i); k < end; ++k) {
       const std::uint32_t j = nbr[k];
       const Vec3 d = x[j] - xi;
-      const double rj = radius[j];
+      const double rj = kUniform ? r0 : radius[j];
       const double sum_r = ri + rj;
-      if (norm2(d) >= sum_r * sum_r) {
-        clear_history(hist[k]);
+      if (norm2(d) >= (kUniform ? reach2 : sum_r * sum_r)) {  // apart: its history is cleared
+        if (mark[k] != 0) {
+          hist[k] = ContactHistory{};
+          mark[k] = 0;
+        }
         continue;
       }
-      batch.add(static_cast<std::uint32_t>(i), j, k, d, ri, rj, mi, mass[j], vi - v[j], wi, w[j],
+      mark[k] = 1;
+      batch.add(static_cast<std::uint32_t>(i), j, k, d, ri, rj, mi, kUniform ? mi : mass[j], vi - v[j], wi, w[j],
                 hist[k].tangential_displacement);
       if (batch.full()) batch.flush(law, uniform, dt, force_on, torque_on, hist, sums);
     }

@@ -82,6 +82,8 @@ class ParticleBed {
   void kick(double half_dt);
   void contact_forces(double dt);
   void particle_contacts(double dt);
+  template <bool kUniform>
+  void particle_contacts_pass(double dt);
   void wall_contacts(double dt);
 
   CavityGeometry geometry_;
