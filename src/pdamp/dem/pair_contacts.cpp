@@ -32,8 +32,9 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
     const Vec3 d{dx[c], dy[c], dz[c]};
     const double dist = std::sqrt(norm2(d));
     const Vec3 normal = d * (1.0 / dist);
-    const double delta = ri[c] + rj[c] - dist;
-    const double arm_i = ri[c] - 0.5 * delta, arm_j = rj[c] - 0.5 * delta;
+    const double rad_i = kUniform ? uniform.smaller_radius : ri[c], rad_j = kUniform ? uniform.smaller_radius : rj[c];
+    const double delta = rad_i + rad_j - dist;
+    const double arm_i = rad_i - 0.5 * delta, arm_j = rad_j - 0.5 * delta;
     const Vec3 w_i{wix[c], wiy[c], wiz[c]}, w_j{wjx[c], wjy[c], wjz[c]};
     const Vec3 v_rel = Vec3{vx[c], vy[c], vz[c]} + cross(w_i * arm_i + w_j * arm_j, normal);
     const Vec3 w_rel = w_i - w_j;

@@ -50,7 +50,9 @@ class PairContactBatch {
 
   bool full() const { return size_ == kCapacity; }
 
-  // Queues the touching pair (i, j) held in slot `slot` of the neighbour list.
+  // Queues the touching pair (i, j) held in slot `slot` of the neighbour list. With kUniform
+  // (all spheres equal, flushed with their UniformPairs) radii and masses are not stored.
+  template <bool kUniform = false>
   void add(std::uint32_t i, std::uint32_t j, std::uint32_t slot, const Vec3& separation, double radius_i,
            double radius_j, double mass_i, double mass_j, const Vec3& velocity_difference, const Vec3& spin_i,
            const Vec3& spin_j, const Vec3& history) {
@@ -60,7 +62,7 @@ class PairContactBatch {
     slot_[c] = slot;
     const auto set = [&](Field f, double value) { storage_[f * kCapacity + c] = value; };
     set(kDx, separation.x), set(kDy, separation.y), set(kDz, separation.z);
-    set(kRi, radius_i), set(kRj, radius_j), set(kMi, mass_i), set(kMj, mass_j);
+    if constexpr (!kUniform) set(kRi, radius_i), set(kRj, radius_j), set(kMi, mass_i), set(kMj, mass_j);
     set(kVx, velocity_difference.x), set(kVy, velocity_difference.y), set(kVz, velocity_difference.z);
     set(kWix, spin_i.x), set(kWiy, spin_i.y), set(kWiz, spin_i.z);
     set(kWjx, spin_j.x), set(kWjy, spin_j.y), set(kWjz, spin_j.z);

@@ -239,8 +239,8 @@ void ParticleBed::particle_contacts_pass(double dt) {
         continue;
       }
       mark[k] = 1;
-      batch.add(static_cast<std::uint32_t>(i), j, k, d, ri, rj, mi, kUniform ? mi : mass[j], vi - v[j], wi, w[j],
-                hist[k].tangential_displacement);
+      batch.add<kUniform>(static_cast<std::uint32_t>(i), j, k, d, ri, rj, mi, kUniform ? mi : mass[j], vi - v[j], wi,
+                          w[j], hist[k].tangential_displacement);
       if (batch.full()) batch.flush(law, uniform, dt, force_on, torque_on, hist, sums);
     }
   }
