@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "pdamp/core/error.hpp"
 
@@ -75,58 +76,106 @@ ParticleBed::Advance ParticleBed::advance(double dt) {
   forces_valid_ = true;
   const bool tracked = neighbours_.tracks(n);  // else the list is rebuilt anyway
   Advance a{n, !tracked};
-  const bool outside = tracked ? advance_pass<true>(dt, predict, a.moved) : advance_pass<false>(dt, predict, a.moved);
+  if (equal_spheres_)
+    advance_motion<true>(dt, predict);
+  else
+    advance_motion<false>(dt, predict);
+  const bool outside = tracked ? advance_tests<true>(a.moved) : advance_tests<false>(a.moved);
   if (outside)  // rare: find the first sphere outside, by the same test
     for (std::size_t i = 0; i < n && a.lost == n; ++i)
       if (!inside(pose_.rotation.transposed() * (particles_.position[i] - pose_.center))) a.lost = i;
   return a;
 }
 
-// The loop of advance(), free of branches on the sphere so that it can be vectorised: the
-// containment and displacement tests are or-ed over all spheres. Returns whether any sphere is
-// outside the cavity; sets `moved` when one moved past the neighbour list's limit (kTrack);
-// marks the spheres that may touch a wall (near_wall_) for the wall loop.
-template <bool kTrack>
-bool ParticleBed::advance_pass(double dt, bool predict, bool& moved) {
+// The kinematics of advance(): kick, drift, predictor, forces reset to the weight. With equal
+// spheres (kUniform) 1/m and 1/I are the same for all, and the arrays are run through as flat
+// arrays of 3n doubles: every component takes the same arithmetic, so the loop vectorises with
+// no shuffling of x, y, z between lanes.
+template <bool kUniform>
+void ParticleBed::advance_motion(double dt, bool predict) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double) && std::is_standard_layout_v<Vec3>);
   Particles& p = particles_;
   const std::size_t n = p.size();
-  Vec3* __restrict x = p.position.data();
-  Vec3* __restrict v = p.velocity.data();
-  Vec3* __restrict w = p.angular_velocity.data();
-  Vec3* __restrict f = p.force.data();
-  Vec3* __restrict t = p.torque.data();
-  Vec3* __restrict vp = predicted_velocity_.data();
-  Vec3* __restrict wp = predicted_angular_velocity_.data();
-  const double* __restrict mass = p.mass.data();
-  const double* __restrict radius = p.radius.data();
-  std::uint8_t* __restrict near_wall = near_wall_.data();
-  const double* __restrict inv_m = inverse_mass_.data();
-  const double* __restrict inv_i = inverse_inertia_.data();
-  const Vec3* __restrict reference = kTrack ? neighbours_.reference_positions() : nullptr;
   const double h = 0.5 * dt;
   const double predict_scale = predict ? 1.0 : 0.0;
+  Vec3* __restrict f = p.force.data();
+  Vec3* __restrict t = p.torque.data();
+  const double* __restrict mass = p.mass.data();
+  const Vec3 g = gravity_;
+  if constexpr (kUniform) {
+    const auto flat = [](std::vector<Vec3>& a) { return reinterpret_cast<double*>(a.data()); };
+    double* __restrict xf = flat(p.position);
+    double* __restrict vf = flat(p.velocity);
+    double* __restrict wf = flat(p.angular_velocity);
+    double* __restrict ff = flat(p.force);
+    double* __restrict tf = flat(p.torque);
+    double* __restrict vpf = flat(predicted_velocity_);
+    double* __restrict wpf = flat(predicted_angular_velocity_);
+    const double hm = n ? h * inverse_mass_[0] : 0.0, hi = n ? h * inverse_inertia_[0] : 0.0;
+    const double hm_p = hm * predict_scale, hi_p = hi * predict_scale;
+    const std::size_t m = 3 * n;
+#pragma GCC ivdep
+    for (std::size_t q = 0; q < m; ++q) {
+      const double fq = ff[q], tq = tf[q];
+      const double vq = vf[q] + fq * hm, wq = wf[q] + tq * hi;
+      vf[q] = vq;
+      wf[q] = wq;
+      xf[q] += vq * dt;
+      vpf[q] = vq + fq * hm_p;
+      wpf[q] = wq + tq * hi_p;
+      tf[q] = 0.0;
+    }
+    const Vec3 weight = g * (n ? mass[0] : 0.0);
+    for (std::size_t i = 0; i < n; ++i) f[i].x = weight.x, f[i].y = weight.y, f[i].z = weight.z;
+  } else {
+    Vec3* __restrict x = p.position.data();
+    Vec3* __restrict v = p.velocity.data();
+    Vec3* __restrict w = p.angular_velocity.data();
+    Vec3* __restrict vp = predicted_velocity_.data();
+    Vec3* __restrict wp = predicted_angular_velocity_.data();
+    const double* __restrict inv_m = inverse_mass_.data();
+    const double* __restrict inv_i = inverse_inertia_.data();
+#pragma GCC ivdep  // the arrays are distinct (restrict on locals is not enough for GCC's alias test)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double hm = h * inv_m[i], hi = h * inv_i[i];
+      const Vec3 fi = f[i], ti = t[i];
+      const Vec3 vi = v[i] + fi * hm;
+      const Vec3 wi = w[i] + ti * hi;
+      const Vec3 xi = x[i] + vi * dt;
+      const Vec3 vpi = vi + fi * (hm * predict_scale), wpi = wi + ti * (hi * predict_scale);
+      const Vec3 gi = g * mass[i];
+      // Component stores (a whole-struct store is one statement the vectoriser does not split).
+      v[i].x = vi.x, v[i].y = vi.y, v[i].z = vi.z;
+      w[i].x = wi.x, w[i].y = wi.y, w[i].z = wi.z;
+      x[i].x = xi.x, x[i].y = xi.y, x[i].z = xi.z;
+      vp[i].x = vpi.x, vp[i].y = vpi.y, vp[i].z = vpi.z;
+      wp[i].x = wpi.x, wp[i].y = wpi.y, wp[i].z = wpi.z;
+      f[i].x = gi.x, f[i].y = gi.y, f[i].z = gi.z;
+      t[i].x = 0.0, t[i].y = 0.0, t[i].z = 0.0;
+    }
+  }
+}
+
+// The tests of advance() at the new positions, free of branches on the sphere so that the loop
+// vectorises: containment and displacement are or-ed over all spheres. Returns whether any sphere
+// is outside the cavity; sets `moved` when one moved past the neighbour list's limit (kTrack);
+// marks the spheres that may touch a wall (near_wall_) for the wall loop.
+template <bool kTrack>
+bool ParticleBed::advance_tests(bool& moved) {
+  const Particles& p = particles_;
+  const std::size_t n = p.size();
+  const Vec3* __restrict x = p.position.data();
+  const double* __restrict radius = p.radius.data();
+  std::uint8_t* __restrict near_wall = near_wall_.data();
+  const Vec3* __restrict reference = kTrack ? neighbours_.reference_positions() : nullptr;
   const double limit2 = neighbours_.displacement_limit2();
   const Mat3 to_local = pose_.rotation.transposed();
-  const Vec3 center = pose_.center, g = gravity_;
+  const Vec3 center = pose_.center;
   const CavityGeometry geometry = geometry_;
   int outside = 0, too_far = 0;
-#pragma GCC ivdep  // the arrays are distinct (restrict on locals is not enough for GCC's alias test)
+#pragma GCC ivdep
   for (std::size_t i = 0; i < n; ++i) {
-    const double hm = h * inv_m[i], hi = h * inv_i[i];
-    const Vec3 fi = f[i], ti = t[i];
-    const Vec3 vi = v[i] + fi * hm;
-    const Vec3 wi = w[i] + ti * hi;
-    const Vec3 xi = x[i] + vi * dt;
-    const Vec3 vpi = vi + fi * (hm * predict_scale), wpi = wi + ti * (hi * predict_scale);
-    const Vec3 gi = g * mass[i];
-    // Component stores (a whole-struct store is one statement the vectoriser does not split).
-    v[i].x = vi.x, v[i].y = vi.y, v[i].z = vi.z;
-    w[i].x = wi.x, w[i].y = wi.y, w[i].z = wi.z;
-    x[i].x = xi.x, x[i].y = xi.y, x[i].z = xi.z;
-    vp[i].x = vpi.x, vp[i].y = vpi.y, vp[i].z = vpi.z;
-    wp[i].x = wpi.x, wp[i].y = wpi.y, wp[i].z = wpi.z;
-    f[i].x = gi.x, f[i].y = gi.y, f[i].z = gi.z;
-    t[i].x = 0.0, t[i].y = 0.0, t[i].z = 0.0;
+    const Vec3 xi = x[i];
     const Vec3 local = to_local * (xi - center);
     outside |= !geometry.contains(local);
     near_wall[i] = !geometry.clear_of_faces(local, radius[i]);
@@ -136,10 +185,25 @@ bool ParticleBed::advance_pass(double dt, bool predict, bool& moved) {
   return outside != 0;
 }
 
-// v_{n+1} = v_{n+1/2} + F_{n+1}/m h, w likewise (vectorised: component stores, distinct arrays).
+// v_{n+1} = v_{n+1/2} + F_{n+1}/m h, w likewise (vectorised; flat, as in advance_motion, for
+// equal spheres).
 void ParticleBed::kick(double h) {
   Particles& p = particles_;
   const std::size_t n = p.size();
+  if (equal_spheres_) {
+    const auto flat = [](std::vector<Vec3>& a) { return reinterpret_cast<double*>(a.data()); };
+    double* __restrict vf = flat(p.velocity);
+    double* __restrict wf = flat(p.angular_velocity);
+    const double* __restrict ff = flat(p.force);
+    const double* __restrict tf = flat(p.torque);
+    const double hm = n ? h * inverse_mass_[0] : 0.0, hi = n ? h * inverse_inertia_[0] : 0.0;
+#pragma GCC ivdep
+    for (std::size_t q = 0; q < 3 * n; ++q) {
+      vf[q] += ff[q] * hm;
+      wf[q] += tf[q] * hi;
+    }
+    return;
+  }
   Vec3* __restrict v = p.velocity.data();
   Vec3* __restrict w = p.angular_velocity.data();
   const Vec3* __restrict f = p.force.data();

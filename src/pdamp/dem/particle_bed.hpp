@@ -73,8 +73,10 @@ class ParticleBed {
     bool moved;        // a sphere moved past the neighbour list's limit
   };
   Advance advance(double dt);
+  template <bool kUniform>
+  void advance_motion(double dt, bool predict);
   template <bool kTrack>
-  bool advance_pass(double dt, bool predict, bool& moved);
+  bool advance_tests(bool& moved);
   bool inside(const Vec3& local) const;
   SimulationError lost_particle(std::size_t i) const;
   void check_contained() const;
