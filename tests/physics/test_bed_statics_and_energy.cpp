@@ -82,5 +82,43 @@ TEST(BedEnergy, ElasticBedConservesEnergySecondOrder) {
   std::printf("energy drift %.3e (dt), %.3e (dt/2), ratio %.2f\n", drift1, drift2, ratio);
 }
 
+TEST(BedPaths, EqualSphereAndGeneralPathsAgree) {
+  // Beds of equal spheres take shortcuts (shared R*, m*, 1/m; flat arrays); any other bed the
+  // general path. The same bed with one radius raised by one ulp takes the general path: both
+  // must follow the same trajectory. Over 600 steps of a dense, dissipative, frictional bed
+  // (64 steel spheres, e = 0.6, mu = 0.3, thrown at 0.3 m/s) the 1e-16 relative difference of
+  // the inputs and the different rounding of R* and m* grow by a few orders at most: positions
+  // must agree to 1e-12 m (1e-6 of a typical overlap here), the dissipation to 1e-9 relative.
+  // A missing term in either path (a torque, a history, the predictor) moves spheres by more
+  // than 1e-9 m within a few steps of contact.
+  auto s = test::steel_box({0.016, 0.016, 0.04}, 64, 0.002, 0.6, 0.3, 2.0e8);
+  const Vec3 g{0, 0, -9.81};
+  dem::ParticleBed a = dem::make_bed(s, g);
+  Rng rng(11);
+  dem::insert_particles(a, s.radii, s.density, g, rng, "test");
+  for (auto& v : a.particles().velocity) v = {rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)};
+  const double dt = test::rayleigh_dt(s, 0.2);
+  dem::ParticleBed b = a;
+  double& r = b.particles().radius.back();
+  r = std::nextafter(r, 1.0);
+  a.prepare(a.pose(), dt);
+  b.prepare(b.pose(), dt);
+  std::size_t contacts = 0;
+  for (int k = 0; k < 600; ++k) {
+    a.step(dt, a.pose());
+    b.step(dt, b.pose());
+    contacts += a.contact_count();
+  }
+  EXPECT_GT(contacts, 600u * 5u);  // in contact throughout (about 9 contacts per step), not flying apart
+  double largest = 0.0;
+  for (std::size_t i = 0; i < a.particles().size(); ++i)
+    largest = std::max(largest, norm(a.particles().position[i] - b.particles().position[i]));
+  EXPECT_LT(largest, 1e-12) << "largest position difference, m";
+  std::printf("largest position difference %.3e m, dissipation ratio - 1 = %.3e\n", largest,
+              b.ledger().dissipated() / a.ledger().dissipated() - 1.0);
+  EXPECT_GT(a.ledger().dissipated(), 0.0);
+  EXPECT_NEAR(b.ledger().dissipated() / a.ledger().dissipated(), 1.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace pdamp
