@@ -93,9 +93,11 @@ void NeighbourList::rebuild(const std::vector<Vec3>& x, const std::vector<double
           const int cx = c[0] + dx;
           if (cx < 0 || cx >= dims[0]) continue;
           const std::size_t k = (static_cast<std::size_t>(cz) * dims[1] + cy) * dims[0] + cx;
-          for (std::uint32_t s = start[k]; s < start[k + 1]; ++s) {
-            const std::uint32_t j = cell_items_[s];
-            if (j <= i) continue;
+          // A cell's items are in increasing order (filled by index): only those after i.
+          const std::uint32_t* first = cell_items_.data() + start[k];
+          const std::uint32_t* last = cell_items_.data() + start[k + 1];
+          for (const std::uint32_t* q = std::upper_bound(first, last, static_cast<std::uint32_t>(i)); q < last; ++q) {
+            const std::uint32_t j = *q;
             const double cut = r[i] + r[j] + skin_;
             if (norm2(x[j] - x[i]) < cut * cut) row.push_back(j);
           }
