@@ -28,6 +28,7 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
 
   // Pass 2: the law, lane by lane (no sums across lanes: the ledger is summed in pass 3, in order).
   const ContactPairParams params = law;  // a copy: the stores below cannot change it
+  const bool rolling = params.rolling_friction > 0.0;
   for (std::size_t c = 0; c < n; ++c) {
     const Vec3 d{dx[c], dy[c], dz[c]};
     const double dist = std::sqrt(norm2(d));
@@ -35,9 +36,11 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
     const double rad_i = kUniform ? uniform.smaller_radius : ri[c], rad_j = kUniform ? uniform.smaller_radius : rj[c];
     const double delta = rad_i + rad_j - dist;
     const double arm_i = rad_i - 0.5 * delta, arm_j = rad_j - 0.5 * delta;
-    const Vec3 w_i{wix[c], wiy[c], wiz[c]}, w_j{wjx[c], wjy[c], wjz[c]};
-    const Vec3 v_rel = Vec3{vx[c], vy[c], vz[c]} + cross(w_i * arm_i + w_j * arm_j, normal);
-    const Vec3 w_rel = w_i - w_j;
+    // kUniform: wi* holds w_i + w_j and wj* w_i - w_j (the latter only stored with rolling).
+    const Vec3 w_a{wix[c], wiy[c], wiz[c]}, w_b{wjx[c], wjy[c], wjz[c]};
+    const Vec3 spin_arm = kUniform ? w_a * arm_i : w_a * arm_i + w_b * arm_j;
+    const Vec3 v_rel = Vec3{vx[c], vy[c], vz[c]} + cross(spin_arm, normal);
+    const Vec3 w_rel = kUniform ? (rolling ? w_b : Vec3{}) : w_a - w_b;
     // Equal spheres share R* and m* (no divisions); else they are formed per pair.
     const double r_star = kUniform ? uniform.radius : ri[c] * rj[c] / (ri[c] + rj[c]);
     const double m_star = kUniform ? uniform.mass : mi[c] * mj[c] / (mi[c] + mj[c]);

@@ -7,7 +7,8 @@
 //      batch, one array per quantity (structure of arrays);
 //   2. law (flush): for every contact in the batch, the same arithmetic in every lane
 //        dist = |d|, n = d / dist, delta = r_i + r_j - dist, arms a_i = r_i - delta/2, a_j = r_j - delta/2,
-//        v_rel = v_i - v_j + (w_i a_i + w_j a_j) x n,  w_rel = w_i - w_j,
+//        v_rel = v_i - v_j + (w_i a_i + w_j a_j) x n,  w_rel = w_i - w_j (equal spheres: equal
+//        arms, (w_i + w_j) a x n, and w_rel only with rolling resistance),
 //        R* = r_i r_j / (r_i + r_j),  m* = m_i m_j / (m_i + m_j)  (shared when all spheres are equal),
 //        the Hertz-Mindlin response (contact_law.hpp), F on i = -F_n n + F_t,
 //        T_i = a_i n x F_t + T_r,  T_j = a_j n x F_t - T_r;
@@ -49,6 +50,8 @@ class PairContactBatch {
   PairContactBatch() : storage_(kFieldCount * kCapacity) {}
 
   bool full() const { return size_ == kCapacity; }
+  // Whether the law needs w_i - w_j (rolling resistance): set before queuing contacts.
+  void keep_spin_difference(bool keep) { keep_spin_difference_ = keep; }
 
   // Queues the touching pair (i, j) held in slot `slot` of the neighbour list. With kUniform
   // (all spheres equal, flushed with their UniformPairs) radii and masses are not stored.
@@ -64,8 +67,14 @@ class PairContactBatch {
     set(kDx, separation.x), set(kDy, separation.y), set(kDz, separation.z);
     if constexpr (!kUniform) set(kRi, radius_i), set(kRj, radius_j), set(kMi, mass_i), set(kMj, mass_j);
     set(kVx, velocity_difference.x), set(kVy, velocity_difference.y), set(kVz, velocity_difference.z);
-    set(kWix, spin_i.x), set(kWiy, spin_i.y), set(kWiz, spin_i.z);
-    set(kWjx, spin_j.x), set(kWjy, spin_j.y), set(kWjz, spin_j.z);
+    if constexpr (kUniform) {  // equal arms: only w_i + w_j enters v_rel, w_i - w_j only rolling
+      set(kWix, spin_i.x + spin_j.x), set(kWiy, spin_i.y + spin_j.y), set(kWiz, spin_i.z + spin_j.z);
+      if (keep_spin_difference_)
+        set(kWjx, spin_i.x - spin_j.x), set(kWjy, spin_i.y - spin_j.y), set(kWjz, spin_i.z - spin_j.z);
+    } else {
+      set(kWix, spin_i.x), set(kWiy, spin_i.y), set(kWiz, spin_i.z);
+      set(kWjx, spin_j.x), set(kWjy, spin_j.y), set(kWjz, spin_j.z);
+    }
     set(kHx, history.x), set(kHy, history.y), set(kHz, history.z);
   }
 
@@ -88,6 +97,7 @@ class PairContactBatch {
   std::vector<double> storage_;  // field f of contact c at f * kCapacity + c
   std::uint32_t pair_i_[kCapacity], pair_j_[kCapacity], slot_[kCapacity];
   std::size_t size_ = 0;
+  bool keep_spin_difference_ = true;
 };
 
 }  // namespace pdamp::dem

@@ -284,6 +284,7 @@ void ParticleBed::particle_contacts_pass(double dt) {
   ContactSums sums{ledger_.particle_particle, elastic_energy_, max_overlap_ratio_, contact_count_};
   PairContactBatch& batch = pair_batch_;
   const UniformPairs* uniform = kUniform ? &uniform_pairs_ : nullptr;
+  batch.keep_spin_difference(law.rolling_friction > 0.0);
   const double r0 = uniform_pairs_.smaller_radius, reach2 = 4.0 * r0 * r0;  // (2 r)^2
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i) {
