@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pdamp/dem/lane_sum.hpp"
+
 namespace pdamp::dem {
 
 template <bool kUniform>
@@ -78,21 +80,11 @@ void PairContactBatch::flush(const ContactPairParams& law, const UniformPairs* u
   const double *__restrict tix = in(kTix), *__restrict tiy = in(kTiy), *__restrict tiz = in(kTiz);
   const double *__restrict tjx = in(kTjx), *__restrict tjy = in(kTjy), *__restrict tjz = in(kTjz);
 
-  // Ledger sums in kLanes interleaved partial sums (lane l takes contacts l, l + kLanes, ...),
-  // added up in a fixed order at the end: vectorisable, and the same result for the same batch.
-  constexpr std::size_t kLanes = 8;
+  // Ledger sums (lane_sum.hpp: vectorised, the same bits for the same batch).
   constexpr int kSums = 5;
   constexpr Field kSummed[kSums] = {kNormalPower, kTangentialPower, kRollingPower, kSlip, kElastic};
   double total[kSums];
-  for (int q = 0; q < kSums; ++q) {
-    const double* __restrict x = in(kSummed[q]);
-    double lane[kLanes] = {};
-    std::size_t c = 0;
-    for (; c + kLanes <= n; c += kLanes)
-      for (std::size_t l = 0; l < kLanes; ++l) lane[l] += x[c + l];
-    for (std::size_t l = 0; c < n; ++c, ++l) lane[l] += x[c];
-    total[q] = ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
-  }
+  for (int q = 0; q < kSums; ++q) total[q] = lane_sum(in(kSummed[q]), n);
   const double* __restrict ratio = in(kOverlapRatio);
   double max_ratio = sums.max_overlap_ratio;
   for (std::size_t c = 0; c < n; ++c) max_ratio = std::max(max_ratio, ratio[c]);

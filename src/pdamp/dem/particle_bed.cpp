@@ -318,17 +318,16 @@ void ParticleBed::particle_contacts_pass(double dt) {
 
 void ParticleBed::wall_contacts(double dt) {
   Particles& p = particles_;
-  // Locals, as in particle_contacts: the stores into p.force and p.torque could alias members.
   const ContactPairParams law = contacts_.particle_wall;
   const RigidPose pose = pose_;
   const CavityGeometry geometry = geometry_;
   const Mat3 to_local = pose.rotation.transposed();
-  Dissipation diss = ledger_.particle_wall;
-  WallLoad load = wall_load_;
-  double wall_work = ledger_.wall_work;
-  double elastic = elastic_energy_;
-  std::size_t count = contact_count_;
-  double max_ratio = max_overlap_ratio_;
+  ContactSums sums{ledger_.particle_wall, elastic_energy_, max_overlap_ratio_, contact_count_};
+  WallSums wall{wall_load_.force, wall_load_.moment, ledger_.wall_work};
+  WallContactBatch& batch = wall_batch_;
+  Vec3* force = p.force.data();
+  Vec3* torque = p.torque.data();
+  ContactHistory* history = wall_history_.data();
   const int faces = geometry.face_count();
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -336,53 +335,34 @@ void ParticleBed::wall_contacts(double dt) {
     // the sphere touches now are visited. A sphere away from the walls (most of them: advance()
     // found it clear of all faces, near_wall_[i] = 0) reads or writes no history.
     std::uint8_t& touching = wall_touching_[i];
-    if ((touching | near_wall_[i]) != 0) {
-      const Vec3 x = p.position[i];
-      const Vec3 local = to_local * (x - pose.center);
-      const double r = p.radius[i];
-      for (unsigned todo = geometry.touched_faces(local, r) | touching; todo != 0; todo &= todo - 1) {
-        const int face = std::countr_zero(todo);
-        const WallTouch touch = geometry.touch(local, r, face);
-        const auto bit = static_cast<std::uint8_t>(1u << face);
-        ContactHistory& hist = wall_history_[i * faces + face];
-        if (touch.overlap <= 0.0) {  // a face left since the last step: its history is cleared
-          hist = ContactHistory{};
-          touching = static_cast<std::uint8_t>(touching & ~bit);
-          continue;
-        }
-        touching |= bit;
-        const Vec3 normal = pose.rotation * touch.normal;
-        const double arm = r - 0.5 * touch.overlap;
-        const Vec3 contact_point = x + normal * arm;
-        const Vec3 wall_velocity = pose.point_velocity(contact_point);
-        const Vec3 v_rel = predicted_velocity_[i] + cross(predicted_angular_velocity_[i] * arm, normal) - wall_velocity;
-        const Vec3 w_rel = predicted_angular_velocity_[i] - pose.angular_velocity;
-        const ContactResponse c = hertz_mindlin(law, touch.overlap, normal, v_rel, w_rel, r, p.mass[i],
-                                                hist.tangential_displacement, dt);
-        hist.tangential_displacement = c.history;
-        const Vec3 ft = c.tangential_elastic + c.tangential_damping;
-        const Vec3 force = ft - c.normal * normal;
-        p.force[i] += force;
-        p.torque[i] += cross(normal, ft) * arm + c.rolling_torque;
-        load.force -= force;
-        load.moment -= cross(contact_point - pose.center, force) + c.rolling_torque;
-        wall_work += (dot(force, wall_velocity) + dot(c.rolling_torque, pose.angular_velocity)) * dt;
-        diss.normal_damping += (c.normal - c.elastic_normal) * dot(v_rel, normal) * dt;
-        diss.tangential_damping -= dot(c.tangential_damping, v_rel) * dt;
-        diss.friction_slip += c.slip_dissipation;
-        diss.rolling -= dot(c.rolling_torque, w_rel) * dt;
-        elastic += c.elastic_energy;
-        ++count;
-        max_ratio = std::max(max_ratio, touch.overlap / r);
+    if ((touching | near_wall_[i]) == 0) continue;
+    const Vec3 x = p.position[i];
+    const Vec3 local = to_local * (x - pose.center);
+    const double r = p.radius[i];
+    for (unsigned todo = geometry.touched_faces(local, r) | touching; todo != 0; todo &= todo - 1) {
+      const int face = std::countr_zero(todo);
+      const WallTouch touch = geometry.touch(local, r, face);
+      const auto bit = static_cast<std::uint8_t>(1u << face);
+      const std::size_t slot = i * faces + face;
+      if (touch.overlap <= 0.0) {  // a face left since the last step: its history is cleared
+        history[slot] = ContactHistory{};
+        touching = static_cast<std::uint8_t>(touching & ~bit);
+        continue;
       }
+      touching |= bit;
+      batch.add(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(slot), touch.overlap,
+                pose.rotation * touch.normal, r, p.mass[i], x - pose.center, predicted_velocity_[i],
+                predicted_angular_velocity_[i], history[slot].tangential_displacement);
+      if (batch.full()) batch.flush(law, pose, dt, force, torque, history, sums, wall);
     }
   }
-  ledger_.particle_wall = diss;
-  wall_load_ = load;
-  ledger_.wall_work = wall_work;
-  elastic_energy_ = elastic;
-  contact_count_ = count;
-  max_overlap_ratio_ = max_ratio;
+  batch.flush(law, pose, dt, force, torque, history, sums, wall);
+  ledger_.particle_wall = sums.dissipation;
+  wall_load_ = {wall.force, wall.moment};
+  ledger_.wall_work = wall.wall_work;
+  elastic_energy_ = sums.elastic_energy;
+  contact_count_ = sums.count;
+  max_overlap_ratio_ = sums.max_overlap_ratio;
 }
 
 EnergyState ParticleBed::energy_state() const {

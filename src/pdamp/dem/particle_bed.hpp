@@ -23,6 +23,7 @@
 #include "pdamp/dem/energy_ledger.hpp"
 #include "pdamp/dem/neighbour_list.hpp"
 #include "pdamp/dem/pair_contacts.hpp"
+#include "pdamp/dem/wall_contacts.hpp"
 #include "pdamp/dem/particles.hpp"
 #include "pdamp/dem/rigid_motion.hpp"
 
@@ -108,6 +109,7 @@ class ParticleBed {
   double r_min_ = 0.0;
   std::vector<double> inverse_mass_, inverse_inertia_;  // 1/m, 1/I, set by prepare
   PairContactBatch pair_batch_;                         // scratch of particle_contacts
+  WallContactBatch wall_batch_;                         // scratch of wall_contacts
   bool equal_spheres_ = false;                          // set by prepare: all radii and masses equal
   UniformPairs uniform_pairs_;                          // their R*, m*
 };
