@@ -99,6 +99,14 @@ void insert_particles(ParticleBed& bed, const std::vector<double>& radii, double
   std::vector<std::size_t> order(sites.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  // The chosen sites are then numbered in lattice order (rows, then layers of the cavity frame),
+  // so that spheres close in space are close in memory: the contact loops then find a sphere's
+  // neighbours in the cache.
+  order.resize(radii.size());
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const Vec3 &u = sites[a], &v = sites[b];
+    return u.z != v.z ? u.z < v.z : (u.y != v.y ? u.y < v.y : u.x < v.x);
+  });
   Particles& p = bed.particles();
   for (std::size_t i = 0; i < radii.size(); ++i) {
     // A random displacement inside a ball of radius `jitter` (rejection from the cube).
