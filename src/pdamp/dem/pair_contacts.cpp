@@ -61,7 +61,9 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
     pr[c] = -dot(r.rolling_torque, w_rel);
     ps[c] = r.slip_dissipation;
     pe[c] = r.elastic_energy;
-    po[c] = delta / (kUniform ? uniform.smaller_radius : std::min(ri[c], rj[c]));
+    // Equal spheres: delta itself, divided by r once for the batch's largest (division by a
+    // positive constant is monotonic, so the largest quotient is the quotient of the largest).
+    po[c] = kUniform ? delta : delta / std::min(ri[c], rj[c]);
   }
 
 }
@@ -85,9 +87,10 @@ void PairContactBatch::flush(const ContactPairParams& law, const UniformPairs* u
   constexpr Field kSummed[kSums] = {kNormalPower, kTangentialPower, kRollingPower, kSlip, kElastic};
   double total[kSums];
   for (int q = 0; q < kSums; ++q) total[q] = lane_sum(in(kSummed[q]), n);
-  const double* __restrict ratio = in(kOverlapRatio);
-  double max_ratio = sums.max_overlap_ratio;
-  for (std::size_t c = 0; c < n; ++c) max_ratio = std::max(max_ratio, ratio[c]);
+  const double* __restrict ratio = in(kOverlapRatio);  // delta for equal spheres (law_pass)
+  double largest = 0.0;
+  for (std::size_t c = 0; c < n; ++c) largest = std::max(largest, ratio[c]);
+  const double max_ratio = std::max(sums.max_overlap_ratio, uniform ? largest / uniform->smaller_radius : largest);
 
   // Pass 3: scatter, in gather order.
   for (std::size_t c = 0; c < n; ++c) {

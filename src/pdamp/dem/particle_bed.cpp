@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include "pdamp/core/error.hpp"
@@ -51,8 +52,8 @@ void ParticleBed::prepare(const RigidPose& pose, double dt) {
 // Inside the cavity (a non-finite position is not: it fails every comparison of contains()).
 inline bool ParticleBed::inside(const Vec3& local) const { return geometry_.contains(local); }
 
-// One central-difference step, in the order the physics happens (advance() does the first
-// four in one pass over the spheres).
+// One central-difference step, in the order the physics happens (advance() does the kick, drift,
+// predictor and the tests at the new positions).
 void ParticleBed::step(double dt, const RigidPose& pose_next) {
   pose_ = pose_next;                          // walls at t_{n+1}, for the containment test
   const Advance a = advance(dt);              // v_{n+1/2}, x_{n+1}, v*, w*; containment, displacement
@@ -65,8 +66,8 @@ void ParticleBed::step(double dt, const RigidPose& pose_next) {
 
 // Per sphere: the kick to v_{n+1/2} = v_n + F_n/m dt/2, the drift x_{n+1} = x_n + v_{n+1/2} dt,
 // the predictor v* = v_{n+1/2} + F_n/m dt/2 (w, w* likewise), F and T reset to gravity for the
-// contact loops, the containment test at the pose of t_{n+1} and the neighbour list's
-// displacement test. The same operations as the separate passes, in one: bit for bit alike.
+// contact loops (advance_motion); then the containment test at the pose of t_{n+1}, the
+// neighbour list's displacement test and the near-wall marks (advance_tests).
 ParticleBed::Advance ParticleBed::advance(double dt) {
   const std::size_t n = particles_.size();
   predicted_velocity_.resize(n);
@@ -330,12 +331,24 @@ void ParticleBed::wall_contacts(double dt) {
   ContactHistory* history = wall_history_.data();
   const int faces = geometry.face_count();
   const std::size_t n = p.size();
+  const std::uint8_t* near = near_wall_.data();
+  std::uint8_t* touching_faces = wall_touching_.data();
   for (std::size_t i = 0; i < n; ++i) {
     // wall_touching_[i] marks the faces whose history may be non-zero: only those and the faces
     // the sphere touches now are visited. A sphere away from the walls (most of them: advance()
-    // found it clear of all faces, near_wall_[i] = 0) reads or writes no history.
-    std::uint8_t& touching = wall_touching_[i];
-    if ((touching | near_wall_[i]) == 0) continue;
+    // found it clear of all faces, near_wall_[i] = 0) reads or writes no history; eight such
+    // spheres in a row are passed over with one test.
+    if (i % 8 == 0 && i + 8 <= n) {
+      std::uint64_t a, b;
+      std::memcpy(&a, near + i, 8);
+      std::memcpy(&b, touching_faces + i, 8);
+      if ((a | b) == 0) {
+        i += 7;
+        continue;
+      }
+    }
+    std::uint8_t& touching = touching_faces[i];
+    if ((touching | near[i]) == 0) continue;
     const Vec3 x = p.position[i];
     const Vec3 local = to_local * (x - pose.center);
     const double r = p.radius[i];
