@@ -10,6 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(PDAMP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PDAMP_BUILD_BENCH "Build the Google Benchmark programs" OFF)
 option(PDAMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PDAMP_NATIVE "Optimise for this machine's processor (-march=native); OFF for a portable build" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -48,6 +49,14 @@ target_compile_definitions(pdamp PUBLIC PDAMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # sqrt without the errno path (nothing reads errno): an inline instruction, which the contact
 # batch's loop needs to be vectorised.
 target_compile_options(pdamp PUBLIC -fno-math-errno)
+# The contact and step loops are written to vectorise; with the processor's full vector width
+# (AVX2, AVX-512) a step is about twice as fast as with the portable x86-64 baseline (SSE2).
+# Results are bitwise repeatable on one build and machine, not across these options.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native PDAMP_HAS_MARCH_NATIVE)
+if(PDAMP_NATIVE AND PDAMP_HAS_MARCH_NATIVE)
+  target_compile_options(pdamp PUBLIC -march=native)
+endif()
 
 file(GLOB PDAMP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/pdamp/*.cpp)
 add_executable(pdamp_cli ${PDAMP_APP_SOURCES})

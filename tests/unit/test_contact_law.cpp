@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "pdamp/core/rng.hpp"
 #include "pdamp/dem/contact_law.hpp"
@@ -59,9 +60,16 @@ TEST(HertzMindlin, NeverPullsEvenWhenSeparatingFast) {
   const Vec3 n = normalized(Vec3{1, 2, -0.5});
   for (double vn = -50.0; vn <= 50.0; vn += 0.5) {
     ContactHistory h;
-    const auto f = evaluate_hertz_mindlin(p, kin(n, n * vn + Vec3{0.3, 0, 0.1}), h, kDt);
+    const ContactKinematics k = kin(n, n * vn + Vec3{0.3, 0, 0.1});
+    // The law's normal force is clipped: F_n >= 0 exactly (the loops apply -F_n n).
+    const ContactResponse r = hertz_mindlin(p, k.overlap, k.normal, k.relative_velocity, k.relative_angular_velocity,
+                                            k.effective_radius, k.effective_mass, h.tangential_displacement, kDt);
+    EXPECT_GE(r.normal, 0.0) << vn;
+    // Its split into elastic and damping parts adds up to the same, never towards j (never
+    // attractive), to the round-off of the two parts (whose sum may be formed fused or not).
+    const auto f = evaluate_hertz_mindlin(p, k, h, kDt);
     const Vec3 normal = f.normal_elastic + f.normal_damping;
-    EXPECT_LE(dot(normal, n), 0.0) << vn;  // never towards j, i.e. never attractive
+    EXPECT_LE(dot(normal, n), 4.0 * std::numeric_limits<double>::epsilon() * norm(f.normal_elastic)) << vn;
     EXPECT_NEAR(norm(cross(normal, n)), 0.0, 1e-12) << vn;
   }
   // At 10 m/s apart the dashpot exceeds the spring (c_n v ~ 80 N vs 3.3 N): fully clipped, the

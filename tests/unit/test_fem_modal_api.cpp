@@ -2,6 +2,9 @@
 // participation factors and effective masses.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 
@@ -104,9 +107,12 @@ TEST(FemModalModel, RowsParticipationAndEffectiveMass) {
   const Vector3 d(0, 0, 0.01);
   const ModalRows off = m.offset_rows(a, d);
   const ModalRows na = m.node_rows(a);
-  // u_x at a point 10 mm above the node: u_x + r_y d_z.
-  EXPECT_NEAR((off.row(0) - (na.row(0) + 0.01 * na.row(4))).norm(), 0, 1e-14);
-  EXPECT_NEAR((off.row(1) - (na.row(1) - 0.01 * na.row(3))).norm(), 0, 1e-14);
+  // u_x at a point 10 mm above the node: u_x + r_y d_z. The same few operations in another
+  // order (and fused or not): equal to a few ulps of the size of the terms.
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double scale_x = na.row(0).norm() + 0.01 * na.row(4).norm(), scale_y = na.row(1).norm() + 0.01 * na.row(3).norm();
+  EXPECT_NEAR((off.row(0) - (na.row(0) + 0.01 * na.row(4))).norm(), 0, 8.0 * eps * scale_x);
+  EXPECT_NEAR((off.row(1) - (na.row(1) - 0.01 * na.row(3))).norm(), 0, 8.0 * eps * scale_y);
   const Location loc = locate(model, model.nodes[static_cast<std::size_t>(a)]);
   EXPECT_NEAR((m.location_rows(loc) - na).norm(), 0, 1e-12);
 }
