@@ -3,7 +3,10 @@
 // resonance, once at the default 0.2 dt_R and once at 0.1 dt_R: the first-harmonic tip amplitude
 // may differ by no more than the steady-state tolerance plus the bed's cycle-to-cycle scatter
 // (the bed is chaotic, so two step sizes give different trajectories with the same statistics):
-// 5 %.
+// 5 %. Just above the resonance (60 Hz) the response drifts over tens of cycles while the bed
+// rearranges, so a loose steady-state rule stops the two runs at different points of the drift
+// (with a 2 % rule and 80 cycles: 6.95e-5 against 7.60e-5 m); the rule is therefore tightened to
+// 0.5 % with up to 200 cycles (measured at 60 Hz: 7.50e-5, 7.52e-5 and, at 0.05 dt_R, 7.34e-5 m).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,7 +22,8 @@ TEST(LongValidation, CoupledPlateResponseIsConvergedInTheTimeStep) {
   std::vector<double> amplitude[2];
   for (int pass = 0; pass < 2; ++pass) {
     auto c = config::read_case_file(
-        file, {"sweep.frequencies=[57.5, 59.0, 60.0]", "study.fill_ratio=[0.3]", "sweep.max_cycles=80",
+        file, {"sweep.frequencies=[57.5, 59.0, 60.0]", "study.fill_ratio=[0.3]", "sweep.max_cycles=200",
+               "sweep.tolerance=0.005",
                pass == 0 ? "run.dt_fraction=0.2" : "run.dt_fraction=0.1",
                "run.output=\"" + std::string(testing::TempDir()) + "/pdamp_step_convergence\""});
     study::FrfStudyOptions o;
