@@ -13,6 +13,13 @@
 
 namespace pdamp::dem {
 
+namespace {
+// An array of Vec3 seen as 3n doubles (x0, y0, z0, x1, ...), for loops that treat every
+// component alike.
+static_assert(sizeof(Vec3) == 3 * sizeof(double) && std::is_standard_layout_v<Vec3>);
+double* flat(std::vector<Vec3>& a) { return reinterpret_cast<double*>(a.data()); }
+}  // namespace
+
 ParticleBed::ParticleBed(CavityGeometry geometry, const RigidPose& pose, BedContacts contacts, const Vec3& gravity)
     : geometry_(geometry), pose_(pose), contacts_(contacts), gravity_(gravity) {}
 
@@ -94,7 +101,6 @@ ParticleBed::Advance ParticleBed::advance(double dt) {
 // no shuffling of x, y, z between lanes.
 template <bool kUniform>
 void ParticleBed::advance_motion(double dt, bool predict) {
-  static_assert(sizeof(Vec3) == 3 * sizeof(double) && std::is_standard_layout_v<Vec3>);
   Particles& p = particles_;
   const std::size_t n = p.size();
   const double h = 0.5 * dt;
@@ -104,7 +110,6 @@ void ParticleBed::advance_motion(double dt, bool predict) {
   const double* __restrict mass = p.mass.data();
   const Vec3 g = gravity_;
   if constexpr (kUniform) {
-    const auto flat = [](std::vector<Vec3>& a) { return reinterpret_cast<double*>(a.data()); };
     double* __restrict xf = flat(p.position);
     double* __restrict vf = flat(p.velocity);
     double* __restrict wf = flat(p.angular_velocity);
@@ -192,7 +197,6 @@ void ParticleBed::kick(double h) {
   Particles& p = particles_;
   const std::size_t n = p.size();
   if (equal_spheres_) {
-    const auto flat = [](std::vector<Vec3>& a) { return reinterpret_cast<double*>(a.data()); };
     double* __restrict vf = flat(p.velocity);
     double* __restrict wf = flat(p.angular_velocity);
     const double* __restrict ff = flat(p.force);
