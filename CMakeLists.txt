@@ -56,6 +56,13 @@ include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native PDAMP_HAS_MARCH_NATIVE)
 if(PDAMP_NATIVE AND PDAMP_HAS_MARCH_NATIVE)
   target_compile_options(pdamp PUBLIC -march=native)
+  # GCC 12's own AVX-512 intrinsic headers trip its -Wmaybe-uninitialized (GCC bug 105593, fixed
+  # in 13) where Eigen's AVX-512 reductions are inlined: a false warning about the compiler's
+  # header, silenced for the one file that has it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    set_source_files_properties(${CMAKE_SOURCE_DIR}/src/pdamp/coupling/coupled_system.cpp PROPERTIES
+                                COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  endif()
 endif()
 
 file(GLOB PDAMP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/pdamp/*.cpp)

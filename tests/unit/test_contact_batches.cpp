@@ -45,8 +45,14 @@ void check_pairs(bool equal, double rolling) {
     if (i > 0) x += normalized(random_vec(rng, 1.0)) * (s[i - 1].r + r - rng.uniform(1e-7, 2e-6));
     s[i] = {x, random_vec(rng, 0.5), random_vec(rng, 300.0), r, 7800.0 * 4.0 / 3.0 * std::numbers::pi * r * r * r};
   }
+  // Every fifth slot's history is not valid (the pair did not touch at the last step): the batch
+  // must read it as zero, whatever the slot holds.
   std::vector<ContactHistory> hist(n - 1), hist_ref(n - 1);
-  for (std::size_t k = 0; k + 1 < n; ++k) hist[k].tangential_displacement = hist_ref[k].tangential_displacement = random_vec(rng, 1e-8);
+  const auto history_valid = [](std::size_t k) { return k % 5 != 2; };
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    hist[k].tangential_displacement = random_vec(rng, 1e-8);
+    if (history_valid(k)) hist_ref[k] = hist[k];
+  }
   std::vector<Vec3> force(n), torque(n), force_ref(n), torque_ref(n);
   // Reference: one contact at a time.
   Dissipation diss_ref;
@@ -83,23 +89,45 @@ void check_pairs(bool equal, double rolling) {
   batch.keep_spin_difference(rolling > 0.0);
   const UniformPairs uniform{0.5e-3, 0.5 * s[0].m, 1e-3};
   ContactSums sums;
+  // The bed's arrays: sphere k lists two slots, 2k (its contact with k + 1) and 2k + 1, a pair
+  // that does not touch (it was touching at the last evaluation: its mark must be cleared, and
+  // it must leave no trace in the results or in its history).
+  std::vector<Vec3> position(n), velocity(n), spin(n);
+  std::vector<double> radius(n), mass(n);
+  for (std::size_t i = 0; i < n; ++i)
+    position[i] = s[i].x, velocity[i] = s[i].v, spin[i] = s[i].w, radius[i] = s[i].r, mass[i] = s[i].m;
+  const std::size_t slots = 2 * (n - 1);
+  std::vector<std::uint32_t> partner(slots);
+  std::vector<ContactHistory> slot_hist(slots);
+  std::vector<std::uint8_t> marks(slots);
+  const Vec3 stale{3e-9, -2e-9, 1e-9};
   for (std::size_t k = 0; k + 1 < n; ++k) {
-    const Sphere &a = s[k], &b = s[k + 1];
-    const auto i = static_cast<std::uint32_t>(k);
-    if (equal)
-      batch.add<true>(i, i + 1, i, b.x - a.x, a.r, b.r, a.m, b.m, a.v - b.v, a.w, b.w, hist[k].tangential_displacement);
-    else
-      batch.add<false>(i, i + 1, i, b.x - a.x, a.r, b.r, a.m, b.m, a.v - b.v, a.w, b.w, hist[k].tangential_displacement);
-    if (batch.full()) batch.flush(law, equal ? &uniform : nullptr, kDt, force.data(), torque.data(), hist.data(), sums);
+    partner[2 * k] = partner[2 * k + 1] = static_cast<std::uint32_t>(k + 1);
+    slot_hist[2 * k] = hist[k];
+    slot_hist[2 * k + 1].tangential_displacement = stale;
+    marks[2 * k] = history_valid(k) ? 1 : 0;
+    marks[2 * k + 1] = 1;
   }
-  batch.flush(law, equal ? &uniform : nullptr, kDt, force.data(), torque.data(), hist.data(), sums);
+  const PairSpheres spheres{position.data(), velocity.data(), spin.data(),   radius.data(), mass.data(),
+                            partner.data(),  slot_hist.data(), force.data(), torque.data()};
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    if (batch.room() < 2) batch.flush(law, equal ? &uniform : nullptr, kDt, spheres, sums);
+    const auto first = static_cast<std::uint32_t>(2 * k);
+    batch.offer_slots(static_cast<std::uint32_t>(k), first, first + 2, marks.data(),
+                      [](std::uint32_t slot) { return slot % 2 == 0; });
+  }
+  batch.flush(law, equal ? &uniform : nullptr, kDt, spheres, sums);
   EXPECT_EQ(sums.count, n - 1);
   for (std::size_t i = 0; i < n; ++i) {
     expect_close(force[i], force_ref[i], f_scale, "force");
     expect_close(torque[i], torque_ref[i], t_scale, "torque");
   }
-  for (std::size_t k = 0; k + 1 < n; ++k)
-    expect_close(hist[k].tangential_displacement, hist_ref[k].tangential_displacement, 1e-8, "history");
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    expect_close(slot_hist[2 * k].tangential_displacement, hist_ref[k].tangential_displacement, 1e-8, "history");
+    EXPECT_EQ(slot_hist[2 * k + 1].tangential_displacement, stale);
+    EXPECT_EQ(marks[2 * k], 1);
+    EXPECT_EQ(marks[2 * k + 1], 0);
+  }
   EXPECT_NEAR(sums.dissipation.normal_damping, diss_ref.normal_damping, 1e-12 * std::abs(diss_ref.normal_damping));
   EXPECT_NEAR(sums.dissipation.tangential_damping, diss_ref.tangential_damping,
               1e-12 * std::abs(diss_ref.tangential_damping));

@@ -60,6 +60,13 @@ TEST(NeighbourList, RebuildsOnlyPastHalfSkinAndKeepsHistory) {
   ASSERT_EQ(nl.history_marks().size(), 2u);
   EXPECT_EQ(nl.history_marks()[0], 1);
   EXPECT_EQ(nl.history_marks()[1], 0);
+  // An unmarked slot's history is not the pair's: a rebuild carries it as zero.
+  nl.histories()[1].tangential_displacement = {0, 2e-7, 0};
+  x[2].x = 0.00325;  // past skin/2 again
+  EXPECT_TRUE(nl.update(x, r));
+  ASSERT_EQ(nl.pair_count(), 2u);
+  EXPECT_EQ(nl.histories()[0].tangential_displacement.y, 1e-7);
+  EXPECT_EQ(nl.histories()[1].tangential_displacement.y, 0.0);
 }
 
 }  // namespace

@@ -95,6 +95,16 @@ struct ContactForce {
   Vec3 tangential() const { return tangential_elastic + tangential_damping; }
 };
 
+// What the normal stage of the law hands to the tangential stage.
+struct NormalStage {
+  double s = 0.0;               // sqrt(R* delta), m
+  double root_ms = 0.0;         // sqrt(m* s), shared by both dashpots
+  double vn = 0.0;              // d(delta)/dt = v_rel . n, m/s
+  double elastic_normal = 0.0;  // k_n delta^{3/2}, N
+  double normal = 0.0;          // F_n, N
+  Vec3 history;                 // the last step's xi_t turned into the tangent plane, m
+};
+
 // One evaluation in the form the contact loops use: magnitudes along the normal, vectors in the
 // tangent plane. The force on i is -normal n + tangential_elastic + tangential_damping.
 struct ContactResponse {
@@ -110,11 +120,23 @@ struct ContactResponse {
 };
 
 // The law on plain values: delta, n, v_rel, w_rel and R*, m* as in ContactKinematics, `history`
-// the xi_t of the last step. Pure.
+// the xi_t of the last step. Pure. It is the two stages below, one after the other: the normal
+// stage (the Hertz force and the history turned into the tangent plane) and the tangential stage
+// (spring, dashpot, Coulomb cap, rolling); a batch of contacts runs them as two loops, whose
+// shorter bodies let the processor overlap more contacts.
 [[gnu::always_inline]] inline ContactResponse hertz_mindlin(const ContactPairParams& p, double delta, const Vec3& n,
                                                             const Vec3& v_rel, const Vec3& w_rel,
                                                             double effective_radius, double effective_mass,
                                                             const Vec3& history, double dt);
+
+[[gnu::always_inline]] inline NormalStage hertz_normal_stage(const ContactPairParams& p, double delta, const Vec3& n,
+                                                             const Vec3& v_rel, double effective_radius,
+                                                             double effective_mass, const Vec3& history);
+[[gnu::always_inline]] inline ContactResponse mindlin_tangential_stage(const ContactPairParams& p,
+                                                                       const NormalStage& normal_stage, double delta,
+                                                                       const Vec3& n, const Vec3& v_rel,
+                                                                       const Vec3& w_rel, double effective_radius,
+                                                                       double effective_mass, double dt);
 
 // Evaluates the contact and advances its history by dt. Pure: depends only on its arguments.
 // Defined inline in contact_law_inline.hpp (included below).

@@ -11,21 +11,23 @@
 
 namespace pdamp::dem {
 
-[[gnu::always_inline]] inline ContactResponse hertz_mindlin(const ContactPairParams& p, double delta, const Vec3& n,
-                                                            const Vec3& v_rel, const Vec3& w_rel,
-                                                            double effective_radius, double effective_mass,
-                                                            const Vec3& history, double dt) {
-  // 2 sqrt(5/6) sqrt(2) and 2 sqrt(5/6) sqrt(8): c_n = beta kCn sqrt(E* m* s), c_t = beta kCt sqrt(G* m* s).
-  constexpr double kCn = 2.5819888974716112;  // sqrt(20/3)
-  constexpr double kCt = 5.1639777949432225;  // sqrt(80/3)
-  const double s = std::sqrt(effective_radius * delta);  // sqrt(R* delta), m
-  const double root_ms = std::sqrt(effective_mass * s);   // sqrt(m* s): both dashpots share it
+// 2 sqrt(5/6) sqrt(2) and 2 sqrt(5/6) sqrt(8): c_n = beta kNormalDashpot sqrt(E* m* s),
+// c_t = beta kTangentialDashpot sqrt(G* m* s).
+inline constexpr double kNormalDashpot = 2.5819888974716112;      // sqrt(20/3)
+inline constexpr double kTangentialDashpot = 5.1639777949432225;  // sqrt(80/3)
+
+[[gnu::always_inline]] inline NormalStage hertz_normal_stage(const ContactPairParams& p, double delta, const Vec3& n,
+                                                             const Vec3& v_rel, double effective_radius,
+                                                             double effective_mass, const Vec3& history) {
+  NormalStage r;
+  r.s = std::sqrt(effective_radius * delta);  // sqrt(R* delta), m
+  r.root_ms = std::sqrt(effective_mass * r.s);  // sqrt(m* s): both dashpots share it
 
   // Normal: F = k_n delta^{3/2} + c_n d(delta)/dt, k_n delta^{3/2} = 4/3 E* delta s; clipped at 0.
-  const double vn = dot(v_rel, n);  // d(delta)/dt, > 0 approaching
-  const double fe = (4.0 / 3.0) * p.effective_youngs * delta * s;
-  const double cn = p.damping_ratio * kCn * std::sqrt(p.effective_youngs) * root_ms;
-  const double fn = std::max(fe + cn * vn, 0.0);  // magnitude of the (repulsive) normal force
+  r.vn = dot(v_rel, n);  // d(delta)/dt, > 0 approaching
+  r.elastic_normal = (4.0 / 3.0) * p.effective_youngs * delta * r.s;
+  const double cn = p.damping_ratio * kNormalDashpot * std::sqrt(p.effective_youngs) * r.root_ms;
+  r.normal = std::max(r.elastic_normal + cn * r.vn, 0.0);  // magnitude of the (repulsive) normal force
 
   // Tangential: bring the history into the current tangent plane, keeping its length (a history
   // already in the plane, xi.n = 0, is kept as it is; a zero one stays zero).
@@ -34,11 +36,20 @@ namespace pdamp::dem {
   const Vec3 projected = history - xi_n * n;
   const double proj2 = norm2(projected);
   const double keep_length = proj2 > 0.0 ? std::sqrt(len2 / (proj2 > 0.0 ? proj2 : 1.0)) : 0.0;
-  const Vec3 xi = xi_n != 0.0 ? projected * keep_length : history;
+  r.history = xi_n != 0.0 ? projected * keep_length : history;
+  return r;
+}
 
-  const Vec3 vt = v_rel - vn * n;
-  const double kt = 8.0 * p.effective_shear * s;
-  const double ct = p.damping_ratio * kCt * std::sqrt(p.effective_shear) * root_ms;
+[[gnu::always_inline]] inline ContactResponse mindlin_tangential_stage(const ContactPairParams& p,
+                                                                       const NormalStage& ns, double delta,
+                                                                       const Vec3& n, const Vec3& v_rel,
+                                                                       const Vec3& w_rel, double effective_radius,
+                                                                       double effective_mass, double dt) {
+  const double fn = ns.normal;
+  const Vec3 xi = ns.history;
+  const Vec3 vt = v_rel - ns.vn * n;
+  const double kt = 8.0 * p.effective_shear * ns.s;
+  const double ct = p.damping_ratio * kTangentialDashpot * std::sqrt(p.effective_shear) * ns.root_ms;
   const Vec3 u = vt * dt;
   const Vec3 xi_trial = xi + u;
   const Vec3 fa = -kt * xi_trial;  // elastic trial force
@@ -73,15 +84,23 @@ namespace pdamp::dem {
     rolling = wt * (denom > 0.0 ? -tr / (denom > 0.0 ? denom : 1.0) : 0.0);
   }
 
-  return {.elastic_normal = fe,
+  return {.elastic_normal = ns.elastic_normal,
           .normal = fn,
           .tangential_elastic = alpha * fa,
           .tangential_damping = fb * (stick ? 1.0 : damping_scale),
           .rolling_torque = rolling,
           .history = xi_new,
           .slip_dissipation = stick ? 0.0 : std::max(0.0, slip),
-          .elastic_energy = 0.4 * fe * delta + 0.5 * kt * norm2(xi_new),
+          .elastic_energy = 0.4 * ns.elastic_normal * delta + 0.5 * kt * norm2(xi_new),
           .sliding = !stick};
+}
+
+[[gnu::always_inline]] inline ContactResponse hertz_mindlin(const ContactPairParams& p, double delta, const Vec3& n,
+                                                            const Vec3& v_rel, const Vec3& w_rel,
+                                                            double effective_radius, double effective_mass,
+                                                            const Vec3& history, double dt) {
+  const NormalStage ns = hertz_normal_stage(p, delta, n, v_rel, effective_radius, effective_mass, history);
+  return mindlin_tangential_stage(p, ns, delta, n, v_rel, w_rel, effective_radius, effective_mass, dt);
 }
 
 [[gnu::always_inline]] inline ContactForce evaluate_hertz_mindlin(const ContactPairParams& p, const ContactKinematics& k,

@@ -1,7 +1,11 @@
 #include "pdamp/dem/neighbour_list.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+
+#include "pdamp/core/error.hpp"
 
 namespace pdamp::dem {
 
@@ -112,9 +116,12 @@ void NeighbourList::rebuild(const std::vector<Vec3>& x, const std::vector<double
       while (old < old_end && neighbours_[old] < j) ++old;
       const bool kept = old < old_end && neighbours_[old] == j;
       new_neighbours_.push_back(j);
-      new_histories_.push_back(kept ? histories_[old] : ContactHistory{});
-      new_marks_.push_back(kept ? marks_[old] : std::uint8_t{0});
+      const bool valid = kept && marks_[old] != 0;
+      new_histories_.push_back(valid ? histories_[old] : ContactHistory{});
+      new_marks_.push_back(valid ? std::uint8_t{1} : std::uint8_t{0});
     }
+    if (new_neighbours_.size() > kMaxPairs)
+      throw SimulationError(fmt::format("neighbour list: more than {} listed pairs (the bed is too large)", kMaxPairs));
     new_offsets_[i + 1] = static_cast<std::uint32_t>(new_neighbours_.size());
   }
   offsets_.swap(new_offsets_);

@@ -8,6 +8,7 @@
 // linear in the particle count. Pairs are stored in compressed rows (for each i, its j > i in
 // increasing order); a rebuild merges the old rows into the new ones so each pair keeps its
 // ContactHistory for as long as it stays listed.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -18,6 +19,9 @@ namespace pdamp::dem {
 
 class NeighbourList {
  public:
+  // Slots are numbered in 31 bits (the contact batches pack a slot and a flag in one word).
+  static constexpr std::size_t kMaxPairs = (std::size_t{1} << 31) - 1;
+
   explicit NeighbourList(double skin = 0.0) : skin_(skin) {}
 
   double skin() const { return skin_; }
@@ -41,8 +45,8 @@ class NeighbourList {
   const std::vector<std::uint32_t>& neighbours() const { return neighbours_; }
   std::vector<ContactHistory>& histories() { return histories_; }
   const std::vector<ContactHistory>& histories() const { return histories_; }
-  // Per slot, 1 when its history may be non-zero (set by whoever writes a history, cleared with
-  // it): a pair that is apart and marked 0 needs no look at its history. Kept across rebuilds.
+  // Per slot, 1 when its history belongs to the pair (it touched at the last evaluation); a slot
+  // marked 0 has zero history, whatever histories() holds there. Kept across rebuilds.
   std::vector<std::uint8_t>& history_marks() { return marks_; }
   std::size_t pair_count() const { return neighbours_.size(); }
   std::uint64_t build_count() const { return builds_; }

@@ -3,11 +3,45 @@
 #include "pdamp/dem/pair_contacts.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "pdamp/dem/lane_sum.hpp"
 
 namespace pdamp::dem {
+
+// Pass 2: the queued slots' data into the batch arrays, with no branch on the contact (a history
+// that is not valid is masked to +0 rather than skipped).
+template <bool kUniform>
+void PairContactBatch::load_pass(const PairSpheres& s) {
+  const std::size_t n = size_;
+  const auto set = [this](Field f, std::size_t c, double value) { storage_[f * kCapacity + c] = value; };
+  const bool spin_difference = keep_spin_difference_;
+  for (std::size_t c = 0; c < n; ++c) {
+    const std::uint64_t word = queued_[c];
+    const auto i = static_cast<std::uint32_t>(word >> 32);
+    const auto slot = static_cast<std::uint32_t>(word) >> 1;
+    const std::uint64_t keep = 0 - (word & 1);  // all ones when the history is valid
+    const std::uint32_t j = s.partner[slot];
+    pair_i_[c] = i, pair_j_[c] = j, slot_[c] = slot;
+    const Vec3 d = s.position[j] - s.position[i];
+    const Vec3 dv = s.velocity[i] - s.velocity[j];
+    const Vec3 wi = s.spin[i], wj = s.spin[j];
+    set(kDx, c, d.x), set(kDy, c, d.y), set(kDz, c, d.z);
+    set(kVx, c, dv.x), set(kVy, c, dv.y), set(kVz, c, dv.z);
+    if constexpr (kUniform) {  // equal arms: only w_i + w_j enters v_rel, w_i - w_j only rolling
+      set(kWix, c, wi.x + wj.x), set(kWiy, c, wi.y + wj.y), set(kWiz, c, wi.z + wj.z);
+      if (spin_difference) set(kWjx, c, wi.x - wj.x), set(kWjy, c, wi.y - wj.y), set(kWjz, c, wi.z - wj.z);
+    } else {
+      set(kWix, c, wi.x), set(kWiy, c, wi.y), set(kWiz, c, wi.z);
+      set(kWjx, c, wj.x), set(kWjy, c, wj.y), set(kWjz, c, wj.z);
+      set(kRi, c, s.radius[i]), set(kRj, c, s.radius[j]), set(kMi, c, s.mass[i]), set(kMj, c, s.mass[j]);
+    }
+    const Vec3 h = s.histories[slot].tangential_displacement;
+    const auto masked = [keep](double value) { return std::bit_cast<double>(std::bit_cast<std::uint64_t>(value) & keep); };
+    set(kHx, c, masked(h.x)), set(kHy, c, masked(h.y)), set(kHz, c, masked(h.z));
+  }
+}
 
 template <bool kUniform>
 void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs& uniform, double dt) {
@@ -15,9 +49,7 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
   double* const base = storage_.data();
   const auto in = [base](Field f) -> const double* { return base + f * kCapacity; };
   const auto out = [base](Field f) -> double* { return base + f * kCapacity; };
-  const double *__restrict dx = in(kDx), *__restrict dy = in(kDy), *__restrict dz = in(kDz);
   const double *__restrict ri = in(kRi), *__restrict rj = in(kRj), *__restrict mi = in(kMi), *__restrict mj = in(kMj);
-  const double *__restrict vx = in(kVx), *__restrict vy = in(kVy), *__restrict vz = in(kVz);
   const double *__restrict wix = in(kWix), *__restrict wiy = in(kWiy), *__restrict wiz = in(kWiz);
   const double *__restrict wjx = in(kWjx), *__restrict wjy = in(kWjy), *__restrict wjz = in(kWjz);
   double *__restrict hx = out(kHx), *__restrict hy = out(kHy), *__restrict hz = out(kHz);
@@ -28,11 +60,17 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
   double *__restrict pn = out(kNormalPower), *__restrict pt = out(kTangentialPower), *__restrict pr = out(kRollingPower);
   double *__restrict ps = out(kSlip), *__restrict pe = out(kElastic), *__restrict po = out(kOverlapRatio);
 
-  // Pass 2: the law, lane by lane (no sums across lanes: the ledger is summed in pass 3, in order).
+  // Pass 3: the law, lane by lane (no sums across lanes: the ledger is summed in pass 4, in order),
+  // as two loops, the normal stage and the tangential stage (contact_law.hpp). The first writes
+  // n over d, v_rel over v_i - v_j and the turned history over the old one.
   const ContactPairParams params = law;  // a copy: the stores below cannot change it
   const bool rolling = params.rolling_friction > 0.0;
+  double *__restrict nx = out(kDx), *__restrict ny = out(kDy), *__restrict nz = out(kDz);
+  double *__restrict ux = out(kVx), *__restrict uy = out(kVy), *__restrict uz = out(kVz);
+  double *__restrict sd = out(kDelta), *__restrict ss = out(kRootRadiusDelta), *__restrict sm = out(kRootMassRoot);
+  double *__restrict svn = out(kNormalSpeed), *__restrict sfe = out(kElasticNormal), *__restrict sfn = out(kNormal);
   for (std::size_t c = 0; c < n; ++c) {
-    const Vec3 d{dx[c], dy[c], dz[c]};
+    const Vec3 d{nx[c], ny[c], nz[c]};
     const double dist = std::sqrt(norm2(d));
     const Vec3 normal = d * (1.0 / dist);
     const double rad_i = kUniform ? uniform.smaller_radius : ri[c], rad_j = kUniform ? uniform.smaller_radius : rj[c];
@@ -41,13 +79,27 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
     // kUniform: wi* holds w_i + w_j and wj* w_i - w_j (the latter only stored with rolling).
     const Vec3 w_a{wix[c], wiy[c], wiz[c]}, w_b{wjx[c], wjy[c], wjz[c]};
     const Vec3 spin_arm = kUniform ? w_a * arm_i : w_a * arm_i + w_b * arm_j;
-    const Vec3 v_rel = Vec3{vx[c], vy[c], vz[c]} + cross(spin_arm, normal);
-    const Vec3 w_rel = kUniform ? (rolling ? w_b : Vec3{}) : w_a - w_b;
+    const Vec3 v_rel = Vec3{ux[c], uy[c], uz[c]} + cross(spin_arm, normal);
     // Equal spheres share R* and m* (no divisions); else they are formed per pair.
     const double r_star = kUniform ? uniform.radius : ri[c] * rj[c] / (ri[c] + rj[c]);
     const double m_star = kUniform ? uniform.mass : mi[c] * mj[c] / (mi[c] + mj[c]);
-    const ContactResponse r =
-        hertz_mindlin(params, delta, normal, v_rel, w_rel, r_star, m_star, Vec3{hx[c], hy[c], hz[c]}, dt);
+    const NormalStage st = hertz_normal_stage(params, delta, normal, v_rel, r_star, m_star, Vec3{hx[c], hy[c], hz[c]});
+    nx[c] = normal.x, ny[c] = normal.y, nz[c] = normal.z;
+    ux[c] = v_rel.x, uy[c] = v_rel.y, uz[c] = v_rel.z;
+    hx[c] = st.history.x, hy[c] = st.history.y, hz[c] = st.history.z;
+    sd[c] = delta, ss[c] = st.s, sm[c] = st.root_ms, svn[c] = st.vn, sfe[c] = st.elastic_normal, sfn[c] = st.normal;
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    const Vec3 normal{nx[c], ny[c], nz[c]}, v_rel{ux[c], uy[c], uz[c]};
+    const double delta = sd[c];
+    const NormalStage st{ss[c], sm[c], svn[c], sfe[c], sfn[c], Vec3{hx[c], hy[c], hz[c]}};
+    const double rad_i = kUniform ? uniform.smaller_radius : ri[c], rad_j = kUniform ? uniform.smaller_radius : rj[c];
+    const double arm_i = rad_i - 0.5 * delta, arm_j = rad_j - 0.5 * delta;
+    const Vec3 w_a{wix[c], wiy[c], wiz[c]}, w_b{wjx[c], wjy[c], wjz[c]};
+    const Vec3 w_rel = kUniform ? (rolling ? w_b : Vec3{}) : w_a - w_b;
+    const double r_star = kUniform ? uniform.radius : ri[c] * rj[c] / (ri[c] + rj[c]);
+    const double m_star = kUniform ? uniform.mass : mi[c] * mj[c] / (mi[c] + mj[c]);
+    const ContactResponse r = mindlin_tangential_stage(params, st, delta, normal, v_rel, w_rel, r_star, m_star, dt);
     const Vec3 ft = r.tangential_elastic + r.tangential_damping;
     const Vec3 f = ft - r.normal * normal;
     const Vec3 nxt = cross(normal, ft);
@@ -56,7 +108,7 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
     tix[c] = t_i.x, tiy[c] = t_i.y, tiz[c] = t_i.z;
     tjx[c] = t_j.x, tjy[c] = t_j.y, tjz[c] = t_j.z;
     hx[c] = r.history.x, hy[c] = r.history.y, hz[c] = r.history.z;
-    pn[c] = (r.normal - r.elastic_normal) * dot(v_rel, normal);
+    pn[c] = (r.normal - r.elastic_normal) * st.vn;
     pt[c] = -dot(r.tangential_damping, v_rel);
     pr[c] = -dot(r.rolling_torque, w_rel);
     ps[c] = r.slip_dissipation;
@@ -65,15 +117,17 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
     // positive constant is monotonic, so the largest quotient is the quotient of the largest).
     po[c] = kUniform ? delta : delta / std::min(ri[c], rj[c]);
   }
-
 }
 
-void PairContactBatch::flush(const ContactPairParams& law, const UniformPairs* uniform, double dt, Vec3* force,
-                             Vec3* torque, ContactHistory* histories, ContactSums& sums) {
-  if (uniform != nullptr)
+void PairContactBatch::flush(const ContactPairParams& law, const UniformPairs* uniform, double dt,
+                             const PairSpheres& spheres, ContactSums& sums) {
+  if (uniform != nullptr) {
+    load_pass<true>(spheres);
     law_pass<true>(law, *uniform, dt);
-  else
+  } else {
+    load_pass<false>(spheres);
     law_pass<false>(law, UniformPairs{}, dt);
+  }
   const std::size_t n = size_;
   const double* const base = storage_.data();
   const auto in = [base](Field f) { return base + f * kCapacity; };
@@ -92,7 +146,10 @@ void PairContactBatch::flush(const ContactPairParams& law, const UniformPairs* u
   for (std::size_t c = 0; c < n; ++c) largest = std::max(largest, ratio[c]);
   const double max_ratio = std::max(sums.max_overlap_ratio, uniform ? largest / uniform->smaller_radius : largest);
 
-  // Pass 3: scatter, in gather order.
+  // Pass 4: scatter, in the order the pairs were listed.
+  Vec3* const force = spheres.force;
+  Vec3* const torque = spheres.torque;
+  ContactHistory* const histories = spheres.histories;
   for (std::size_t c = 0; c < n; ++c) {
     const std::uint32_t i = pair_i_[c], j = pair_j_[c];
     const Vec3 f{fx[c], fy[c], fz[c]};

@@ -269,22 +269,28 @@ void ParticleBed::particle_contacts(double dt) {
     particle_contacts_pass<false>(dt);
 }
 
-// The gather pass over the listed pairs (pair_contacts.hpp): a touching pair goes into the batch,
-// which is evaluated whenever it is full; a pair apart has its history cleared, read only when
-// marked. kUniform: equal spheres, one contact distance for all pairs.
+// The scan over the listed pairs (pair_contacts.hpp): every slot is offered to the batch, which
+// keeps the touching ones and evaluates them whenever it is full. A slot's mark says whether its
+// history is valid: set for a touching pair, cleared for one apart (its history is then never
+// read, so it need not be cleared). kUniform: equal spheres, one contact distance for all pairs.
+static_assert(NeighbourList::kMaxPairs < PairContactBatch::kMaxSlots);
+
 template <bool kUniform>
 void ParticleBed::particle_contacts_pass(double dt) {
   const Particles& p = particles_;
-  const std::uint32_t* nbr = neighbours_.neighbours().data();
-  ContactHistory* hist = neighbours_.histories().data();
+  const std::uint32_t* partner = neighbours_.neighbours().data();
   std::uint8_t* mark = neighbours_.history_marks().data();
   const Vec3* x = p.position.data();
   const double* radius = p.radius.data();
-  const double* mass = p.mass.data();
-  const Vec3* v = predicted_velocity_.data();
-  const Vec3* w = predicted_angular_velocity_.data();
-  Vec3* force_on = particles_.force.data();
-  Vec3* torque_on = particles_.torque.data();
+  const PairSpheres spheres{x,
+                            predicted_velocity_.data(),
+                            predicted_angular_velocity_.data(),
+                            radius,
+                            p.mass.data(),
+                            partner,
+                            neighbours_.histories().data(),
+                            particles_.force.data(),
+                            particles_.torque.data()};
   const ContactPairParams law = contacts_.particle_particle;
   ContactSums sums{ledger_.particle_particle, elastic_energy_, max_overlap_ratio_, contact_count_};
   PairContactBatch& batch = pair_batch_;
@@ -293,28 +299,23 @@ void ParticleBed::particle_contacts_pass(double dt) {
   const double r0 = uniform_pairs_.smaller_radius, reach2 = 4.0 * r0 * r0;  // (2 r)^2
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 xi = x[i], vi = v[i], wi = w[i];
-    const double ri = radius[i], mi = mass[i];
+    const Vec3 xi = x[i];
+    const double ri = radius[i];
     const std::uint32_t end = neighbours_.row_begin(i + 1);
-    for (std::uint32_t k = neighbours_.row_begin(i); k < end; ++k) {
-      const std::uint32_t j = nbr[k];
-      const Vec3 d = x[j] - xi;
-      const double rj = kUniform ? r0 : radius[j];
-      const double sum_r = ri + rj;
-      if (norm2(d) >= (kUniform ? reach2 : sum_r * sum_r)) {  // apart: its history is cleared
-        if (mark[k] != 0) {
-          hist[k] = ContactHistory{};
-          mark[k] = 0;
-        }
-        continue;
-      }
-      mark[k] = 1;
-      batch.add<kUniform>(static_cast<std::uint32_t>(i), j, k, d, ri, rj, mi, kUniform ? mi : mass[j], vi - v[j], wi,
-                          w[j], hist[k].tangential_displacement);
-      if (batch.full()) batch.flush(law, uniform, dt, force_on, torque_on, hist, sums);
+    // The row in chunks that fit the batch (one chunk unless the row is longer than the batch).
+    for (std::uint32_t k = neighbours_.row_begin(i); k < end;) {
+      if (batch.room() < std::min<std::size_t>(end - k, PairContactBatch::kCapacity))
+        batch.flush(law, uniform, dt, spheres, sums);
+      const std::uint32_t stop = k + static_cast<std::uint32_t>(std::min<std::size_t>(end - k, batch.room()));
+      batch.offer_slots(static_cast<std::uint32_t>(i), k, stop, mark, [&](std::uint32_t slot) {
+        const std::uint32_t j = partner[slot];
+        const double sum_r = kUniform ? 0.0 : ri + radius[j];
+        return norm2(x[j] - xi) < (kUniform ? reach2 : sum_r * sum_r);
+      });
+      k = stop;
     }
   }
-  batch.flush(law, uniform, dt, force_on, torque_on, hist, sums);
+  batch.flush(law, uniform, dt, spheres, sums);
   ledger_.particle_particle = sums.dissipation;
   elastic_energy_ = sums.elastic_energy;
   contact_count_ = sums.count;
