@@ -23,7 +23,7 @@ void PairContactBatch::load_pass(const PairSpheres& s) {
     const auto slot = static_cast<std::uint32_t>(word) >> 1;
     const std::uint64_t keep = 0 - (word & 1);  // all ones when the history is valid
     const std::uint32_t j = s.partner[slot];
-    pair_i_[c] = i, pair_j_[c] = j, slot_[c] = slot;
+    partner_[c] = j;
     const Vec3 d = s.position[j] - s.position[i];
     const Vec3 dv = s.velocity[i] - s.velocity[j];
     const Vec3 wi = s.spin[i], wj = s.spin[j];
@@ -151,13 +151,14 @@ void PairContactBatch::flush(const ContactPairParams& law, const UniformPairs* u
   Vec3* const torque = spheres.torque;
   ContactHistory* const histories = spheres.histories;
   for (std::size_t c = 0; c < n; ++c) {
-    const std::uint32_t i = pair_i_[c], j = pair_j_[c];
+    const std::uint64_t word = queued_[c];
+    const auto i = static_cast<std::uint32_t>(word >> 32), j = partner_[c];
     const Vec3 f{fx[c], fy[c], fz[c]};
     force[i] += f;
     force[j] -= f;
     torque[i] += Vec3{tix[c], tiy[c], tiz[c]};
     torque[j] += Vec3{tjx[c], tjy[c], tjz[c]};
-    histories[slot_[c]].tangential_displacement = {hx[c], hy[c], hz[c]};
+    histories[static_cast<std::uint32_t>(word) >> 1].tangential_displacement = {hx[c], hy[c], hz[c]};
   }
   // Dissipated powers times dt, once per batch.
   sums.dissipation.normal_damping += total[0] * dt;

@@ -112,7 +112,7 @@ class PairContactBatch {
   };
   std::vector<double> storage_;  // field f of contact c at f * kCapacity + c
   std::uint64_t queued_[kCapacity];  // offered words: i << 32 | slot << 1 | history valid
-  std::uint32_t pair_i_[kCapacity], pair_j_[kCapacity], slot_[kCapacity];
+  std::uint32_t partner_[kCapacity];  // j of each queued contact (i and the slot are in its word)
   std::size_t size_ = 0;
   bool keep_spin_difference_ = true;
 };
