@@ -9,14 +9,17 @@ For each case (N spheres, Young's modulus E):
   4. the table of particle-steps per second of both and their ratio is printed (Markdown).
 Both programs run one after the other, single-threaded, on the same machine, alternately
 --repeat times; the best run of each is kept (on a shared machine the slow runs are the ones that
-lost the core to other work). Compare the ratios, not the absolute figures, between machines.
+lost the core to other work). Both are bound to the same processor (taskset; --cpu). Compare the
+ratios, not the absolute figures, between machines.
 
 Usage: bench/liggghts/compare.py [--build build/bench] [--cases 500:2e8,4000:2e11,...] [--repeat 3] [--work DIR]
+                                 [--cpu last|none|K]
 """
 import argparse
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -82,7 +85,13 @@ def read_case(path):
     return case
 
 
-def run_liggghts(folder, case, steps):
+def pinned(command, cpu):
+    """The command bound to one processor (taskset), so that the scheduler cannot move it between
+    cores mid-run: on a shared machine such moves cost either program up to a third of its speed."""
+    return (["taskset", "-c", str(cpu)] + command) if cpu is not None else command
+
+
+def run_liggghts(folder, case, steps, cpu):
     with open(os.path.join(folder, "in.vibrated_bed"), "w") as f:
         f.write(LIGGGHTS_INPUT.format(
             n=int(case["n"]), youngs=float(case["youngs"]), skin=float(case["skin"]),
@@ -92,7 +101,7 @@ def run_liggghts(folder, case, steps):
             thermo_every=max(1, steps // 20), steps=steps))
     env = dict(os.environ, OMP_NUM_THREADS="1")
     t0 = time.time()
-    proc = subprocess.Popen(["liggghts", "-in", "in.vibrated_bed", "-log", "log.liggghts", "-nocite"],
+    proc = subprocess.Popen(pinned(["liggghts", "-in", "in.vibrated_bed", "-log", "log.liggghts", "-nocite"], cpu),
                             cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
     out = proc.stdout.read()
     _, status, usage = os.wait4(proc.pid, 0)
@@ -112,10 +121,10 @@ def run_liggghts(folder, case, steps):
     }
 
 
-def run_pdamp(build, n, youngs):
+def run_pdamp(build, n, youngs, cpu):
     exe = os.path.join(build, "bench", "bench_vibrated_bed")
     flt = f"^BM_VibratedBed/N:{n}/E:{int(round(youngs))}/"
-    out = subprocess.run([exe, f"--benchmark_filter={flt}", "--benchmark_format=json"],
+    out = subprocess.run(pinned([exe, f"--benchmark_filter={flt}", "--benchmark_format=json"], cpu),
                          check=True, capture_output=True, text=True).stdout
     b = json.loads(out)["benchmarks"][0]
     return {"rate": b["particle_steps/s"], "pp_contacts": b["pp_contacts/particle"],
@@ -129,7 +138,13 @@ def main():
     ap.add_argument("--cases", default=DEFAULT_CASES, help="N:E pairs, comma-separated")
     ap.add_argument("--repeat", type=int, default=3, help="alternate runs of each program; the best is kept")
     ap.add_argument("--work", default=None, help="folder for the LIGGGHTS runs (default: a temporary one)")
+    ap.add_argument("--cpu", default="last",
+                    help="processor both programs are bound to: a number, 'last' (default) or 'none'")
     args = ap.parse_args()
+    if args.cpu == "none" or shutil.which("taskset") is None:
+        cpu = None
+    else:
+        cpu = max(os.sched_getaffinity(0)) if args.cpu == "last" else int(args.cpu)
     work = args.work or tempfile.mkdtemp(prefix="pdamp_vs_liggghts_")
     writer = os.path.join(args.build, "bench", "vibrated_bed_case")
     rows = []
@@ -143,9 +158,9 @@ def main():
         case = read_case(os.path.join(folder, "case.txt"))
         lg = pd = None
         for _ in range(args.repeat):
-            run = run_liggghts(folder, case, steps)
+            run = run_liggghts(folder, case, steps, cpu)
             lg = run if lg is None or run["rate"] > lg["rate"] else lg
-            run = run_pdamp(args.build, n, youngs)
+            run = run_pdamp(args.build, n, youngs, cpu)
             pd = run if pd is None or run["rate"] > pd["rate"] else pd
         if pd["steps"] != steps:
             sys.exit(f"step counts differ: pdamp {pd['steps']}, LIGGGHTS {steps}")
