@@ -32,7 +32,7 @@ struct Sphere {
   double r, m;
 };
 
-void check_pairs(bool equal, double rolling) {
+void check_pairs(bool equal, double rolling, bool branch_free) {
   const ContactPairParams law = make_pair_params({2e11, 0.3}, {2e11, 0.3}, 0.6, 0.3, rolling);
   Rng rng(equal ? 3 : 4);
   // A chain of spheres, each touching the next in a random direction (overlap 0.1-2 um), with
@@ -113,8 +113,11 @@ void check_pairs(bool equal, double rolling) {
   for (std::size_t k = 0; k + 1 < n; ++k) {
     if (batch.room() < 2) batch.flush(law, equal ? &uniform : nullptr, kDt, spheres, sums);
     const auto first = static_cast<std::uint32_t>(2 * k);
-    batch.offer_slots(static_cast<std::uint32_t>(k), first, first + 2, marks.data(),
-                      [](std::uint32_t slot) { return slot % 2 == 0; });
+    const auto touching = [](std::uint32_t slot) { return slot % 2 == 0; };
+    if (branch_free)
+      batch.offer_slots<true>(static_cast<std::uint32_t>(k), first, first + 2, marks.data(), touching);
+    else
+      batch.offer_slots<false>(static_cast<std::uint32_t>(k), first, first + 2, marks.data(), touching);
   }
   batch.flush(law, equal ? &uniform : nullptr, kDt, spheres, sums);
   EXPECT_EQ(sums.count, n - 1);
@@ -139,11 +142,18 @@ void check_pairs(bool equal, double rolling) {
   if (rolling > 0.0) EXPECT_GT(diss_ref.rolling, 0.0);
 }
 
-TEST(ContactBatches, PairBatchEqualSpheresMatchesTheLaw) { check_pairs(true, 0.0); }
-TEST(ContactBatches, PairBatchUnequalSpheresMatchesTheLaw) { check_pairs(false, 0.0); }
+// Both scans (with and without a branch on the distance test) must queue the same contacts.
+TEST(ContactBatches, PairBatchEqualSpheresMatchesTheLaw) {
+  check_pairs(true, 0.0, true);
+  check_pairs(true, 0.0, false);
+}
+TEST(ContactBatches, PairBatchUnequalSpheresMatchesTheLaw) {
+  check_pairs(false, 0.0, true);
+  check_pairs(false, 0.0, false);
+}
 TEST(ContactBatches, PairBatchWithRollingResistanceMatchesTheLaw) {
-  check_pairs(true, 0.02);
-  check_pairs(false, 0.02);
+  check_pairs(true, 0.02, true);
+  check_pairs(false, 0.02, false);
 }
 
 TEST(ContactBatches, WallBatchMatchesTheLaw) {

@@ -19,7 +19,7 @@
 //      largest delta / min(r_i, r_j)), in eight interleaved partial sums added in a fixed order;
 //   4. scatter (flush): F and T added to both spheres and the histories written back, in the
 //      order the pairs were listed, so that a serial run is bitwise repeatable.
-// A batch of 128 contacts (about 30 kB) stays in the L1 cache between the passes.
+// A batch of 128 contacts (about 42 kB) stays in a 48 kB L1 data cache between the passes.
 // Units: SI.
 #include <cstddef>
 #include <cstdint>
@@ -73,19 +73,30 @@ class PairContactBatch {
   void keep_spin_difference(bool keep) { keep_spin_difference_ = keep; }
 
   // Offers slots [first, stop) (stop - first <= room(), each < kMaxSlots) of sphere i: slot k is
-  // queued when touching(k), else overwritten by the next offer, so that the scan has no branch on
-  // the distance test. marks[k]: 1 when the slot's history belongs to its pair (it touched at the
-  // last evaluation), read with the offer and then set to whether it touches now.
-  template <class Touching>
+  // queued when touching(k). marks[k]: 1 when the slot's history belongs to its pair (it touched
+  // at the last evaluation), read with the offer and then set to whether it touches now.
+  // kBranchFree: every slot is written at the end of the queue, which advances only for a touching
+  // one, so that the scan has no branch on the distance test (for beds where many listed pairs
+  // touch, whose outcomes the processor cannot predict); otherwise only touching slots are written
+  // and a mark is stored only when it changes (for sparse beds, where the branch is predicted and
+  // the stores are the cost). Both queue the same words and leave the same marks.
+  template <bool kBranchFree, class Touching>
   void offer_slots(std::uint32_t i, std::uint32_t first, std::uint32_t stop, std::uint8_t* marks,
                    const Touching& touching) {
     std::size_t size = size_;  // a local: the byte stores to marks could alias a member
     const std::uint64_t row = std::uint64_t{i} << 32;
     for (std::uint32_t k = first; k < stop; ++k) {
       const bool touches = touching(k);
-      queued_[size] = row | std::uint64_t{k} << 1 | (marks[k] & 1u);
-      marks[k] = touches ? 1 : 0;
-      size += touches ? 1 : 0;
+      if constexpr (kBranchFree) {
+        queued_[size] = row | std::uint64_t{k} << 1 | (marks[k] & 1u);
+        marks[k] = touches ? 1 : 0;
+        size += touches ? 1 : 0;
+      } else if (touches) {
+        queued_[size++] = row | std::uint64_t{k} << 1 | (marks[k] & 1u);
+        marks[k] = 1;
+      } else if (marks[k] != 0) {
+        marks[k] = 0;
+      }
     }
     size_ = size;
   }

@@ -263,10 +263,13 @@ void ParticleBed::contact_forces(double dt) {
 }
 
 void ParticleBed::particle_contacts(double dt) {
+  // The scan without a branch on the distance test where more than a tenth of the listed pairs
+  // touched at the last evaluation (pair_contacts.hpp, offer_slots); the same result either way.
+  const bool dense = dense_pairs_;
   if (equal_spheres_)
-    particle_contacts_pass<true>(dt);
+    dense ? particle_contacts_pass<true, true>(dt) : particle_contacts_pass<true, false>(dt);
   else
-    particle_contacts_pass<false>(dt);
+    dense ? particle_contacts_pass<false, true>(dt) : particle_contacts_pass<false, false>(dt);
 }
 
 // The scan over the listed pairs (pair_contacts.hpp): every slot is offered to the batch, which
@@ -275,7 +278,7 @@ void ParticleBed::particle_contacts(double dt) {
 // read, so it need not be cleared). kUniform: equal spheres, one contact distance for all pairs.
 static_assert(NeighbourList::kMaxPairs < PairContactBatch::kMaxSlots);
 
-template <bool kUniform>
+template <bool kUniform, bool kBranchFree>
 void ParticleBed::particle_contacts_pass(double dt) {
   const Particles& p = particles_;
   const std::uint32_t* partner = neighbours_.neighbours().data();
@@ -307,7 +310,7 @@ void ParticleBed::particle_contacts_pass(double dt) {
       if (batch.room() < std::min<std::size_t>(end - k, PairContactBatch::kCapacity))
         batch.flush(law, uniform, dt, spheres, sums);
       const std::uint32_t stop = k + static_cast<std::uint32_t>(std::min<std::size_t>(end - k, batch.room()));
-      batch.offer_slots(static_cast<std::uint32_t>(i), k, stop, mark, [&](std::uint32_t slot) {
+      batch.offer_slots<kBranchFree>(static_cast<std::uint32_t>(i), k, stop, mark, [&](std::uint32_t slot) {
         const std::uint32_t j = partner[slot];
         const double sum_r = kUniform ? 0.0 : ri + radius[j];
         return norm2(x[j] - xi) < (kUniform ? reach2 : sum_r * sum_r);
@@ -316,6 +319,7 @@ void ParticleBed::particle_contacts_pass(double dt) {
     }
   }
   batch.flush(law, uniform, dt, spheres, sums);
+  dense_pairs_ = 10 * (sums.count - contact_count_) > neighbours_.pair_count();
   ledger_.particle_particle = sums.dissipation;
   elastic_energy_ = sums.elastic_energy;
   contact_count_ = sums.count;

@@ -85,7 +85,7 @@ class ParticleBed {
   void kick(double half_dt);
   void contact_forces(double dt);
   void particle_contacts(double dt);
-  template <bool kUniform>
+  template <bool kUniform, bool kBranchFree>
   void particle_contacts_pass(double dt);
   void wall_contacts(double dt);
 
@@ -112,6 +112,7 @@ class ParticleBed {
   WallContactBatch wall_batch_;                         // scratch of wall_contacts
   bool equal_spheres_ = false;                          // set by prepare: all radii and masses equal
   UniformPairs uniform_pairs_;                          // their R*, m*
+  bool dense_pairs_ = true;                             // > 1/10 of the listed pairs touched last time
 };
 
 }  // namespace pdamp::dem
