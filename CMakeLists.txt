@@ -57,11 +57,11 @@ check_cxx_compiler_flag(-march=native PDAMP_HAS_MARCH_NATIVE)
 if(PDAMP_NATIVE AND PDAMP_HAS_MARCH_NATIVE)
   target_compile_options(pdamp PUBLIC -march=native)
   # GCC 12's own AVX-512 intrinsic headers trip its -Wmaybe-uninitialized (GCC bug 105593, fixed
-  # in 13) where Eigen's AVX-512 reductions are inlined: a false warning about the compiler's
-  # header, silenced for the one file that has it.
+  # in 13) wherever Eigen's AVX-512 code is inlined: hundreds of false warnings about the
+  # compiler's headers, so that one warning is off for AVX-512 builds with GCC 12 (-Wuninitialized,
+  # for values that are certainly uninitialised, stays on).
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    set_source_files_properties(${CMAKE_SOURCE_DIR}/src/pdamp/coupling/coupled_system.cpp PROPERTIES
-                                COMPILE_OPTIONS -Wno-maybe-uninitialized)
+    target_compile_options(pdamp PUBLIC -Wno-maybe-uninitialized)
   endif()
 endif()
 

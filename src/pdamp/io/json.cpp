@@ -22,9 +22,15 @@ std::string JsonWriter::escape(std::string_view s) {
   return o + "\"";
 }
 
+// A line break and the indentation of the current depth.
+void JsonWriter::new_line() {
+  out_ += '\n';
+  out_.append(static_cast<std::size_t>(2 * depth_), ' ');
+}
+
 void JsonWriter::key(std::string_view k) {
   if (!first_) out_ += ",";
-  out_ += "\n" + std::string(static_cast<std::size_t>(2 * depth_), ' ');
+  new_line();
   if (!k.empty()) out_ += escape(k) + ": ";
   first_ = false;
 }
@@ -39,7 +45,8 @@ JsonWriter& JsonWriter::begin_object(std::string_view k) {
 
 JsonWriter& JsonWriter::end_object() {
   --depth_;
-  out_ += "\n" + std::string(static_cast<std::size_t>(2 * depth_), ' ') + "}";
+  new_line();
+  out_ += "}";
   first_ = false;
   if (depth_ == 0) out_ += "\n";
   return *this;
@@ -55,7 +62,8 @@ JsonWriter& JsonWriter::begin_array(std::string_view k) {
 
 JsonWriter& JsonWriter::end_array() {
   --depth_;
-  out_ += "\n" + std::string(static_cast<std::size_t>(2 * depth_), ' ') + "]";
+  new_line();
+  out_ += "]";
   first_ = false;
   return *this;
 }

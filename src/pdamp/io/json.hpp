@@ -23,6 +23,7 @@ class JsonWriter {
 
  private:
   void key(std::string_view k);
+  void new_line();
   std::string out_;
   int depth_ = 0;
   bool first_ = true;
