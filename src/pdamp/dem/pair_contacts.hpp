@@ -2,9 +2,9 @@
 // Sphere-sphere contacts evaluated in batches, so that the contact law runs in SIMD lanes.
 //
 // The bed's pair loop is split in four passes over at most kCapacity contacts at a time:
-//   1. scan (the caller): the distance test of every listed pair, without a branch on its
-//      outcome: each slot is offered, as one word (i, slot, whether its history is valid), and
-//      kept only when touching;
+//   1. scan (the caller, through offer_slots): the distance test of every listed pair; a touching
+//      one is queued as one word (i, slot, whether its history is valid), in dense beds without
+//      a branch on the test;
 //   2. load (flush): for each kept slot, j from the neighbour list, the separation d = x_j - x_i,
 //      velocities, spins, history (zero unless valid) and, for unequal spheres, radii and masses
 //      are copied into the batch, one array per quantity (structure of arrays);
@@ -67,7 +67,6 @@ class PairContactBatch {
 
   PairContactBatch() : storage_(kFieldCount * kCapacity) {}
 
-  bool full() const { return size_ == kCapacity; }
   std::size_t room() const { return kCapacity - size_; }  // offers that can still be made
   // Whether the law needs w_i - w_j (rolling resistance): set before queuing contacts.
   void keep_spin_difference(bool keep) { keep_spin_difference_ = keep; }
