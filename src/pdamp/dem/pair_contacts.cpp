@@ -35,7 +35,9 @@ void PairContactBatch::load_pass(const PairSpheres& s) {
     } else {
       set(kWix, c, wi.x), set(kWiy, c, wi.y), set(kWiz, c, wi.z);
       set(kWjx, c, wj.x), set(kWjy, c, wj.y), set(kWjz, c, wj.z);
-      set(kRi, c, s.radius[i]), set(kRj, c, s.radius[j]), set(kMi, c, s.mass[i]), set(kMj, c, s.mass[j]);
+      const double r_i = s.radius[i], r_j = s.radius[j], m_i = s.mass[i], m_j = s.mass[j];
+      set(kRi, c, r_i), set(kRj, c, r_j);
+      set(kRadiusStar, c, r_i * r_j / (r_i + r_j)), set(kMassStar, c, m_i * m_j / (m_i + m_j));
     }
     const Vec3 h = s.histories[slot].tangential_displacement;
     const auto masked = [keep](double value) { return std::bit_cast<double>(std::bit_cast<std::uint64_t>(value) & keep); };
@@ -49,7 +51,8 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
   double* const base = storage_.data();
   const auto in = [base](Field f) -> const double* { return base + f * kCapacity; };
   const auto out = [base](Field f) -> double* { return base + f * kCapacity; };
-  const double *__restrict ri = in(kRi), *__restrict rj = in(kRj), *__restrict mi = in(kMi), *__restrict mj = in(kMj);
+  const double *__restrict ri = in(kRi), *__restrict rj = in(kRj), *__restrict rs = in(kRadiusStar),
+               *__restrict ms = in(kMassStar);
   const double *__restrict wix = in(kWix), *__restrict wiy = in(kWiy), *__restrict wiz = in(kWiz);
   const double *__restrict wjx = in(kWjx), *__restrict wjy = in(kWjy), *__restrict wjz = in(kWjz);
   double *__restrict hx = out(kHx), *__restrict hy = out(kHy), *__restrict hz = out(kHz);
@@ -80,9 +83,9 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
     const Vec3 w_a{wix[c], wiy[c], wiz[c]}, w_b{wjx[c], wjy[c], wjz[c]};
     const Vec3 spin_arm = kUniform ? w_a * arm_i : w_a * arm_i + w_b * arm_j;
     const Vec3 v_rel = Vec3{ux[c], uy[c], uz[c]} + cross(spin_arm, normal);
-    // Equal spheres share R* and m* (no divisions); else they are formed per pair.
-    const double r_star = kUniform ? uniform.radius : ri[c] * rj[c] / (ri[c] + rj[c]);
-    const double m_star = kUniform ? uniform.mass : mi[c] * mj[c] / (mi[c] + mj[c]);
+    // Equal spheres share R* and m*; else they were formed per pair by the load.
+    const double r_star = kUniform ? uniform.radius : rs[c];
+    const double m_star = kUniform ? uniform.mass : ms[c];
     const NormalStage st = hertz_normal_stage(params, delta, normal, v_rel, r_star, m_star, Vec3{hx[c], hy[c], hz[c]});
     nx[c] = normal.x, ny[c] = normal.y, nz[c] = normal.z;
     ux[c] = v_rel.x, uy[c] = v_rel.y, uz[c] = v_rel.z;
@@ -97,8 +100,8 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
     const double arm_i = rad_i - 0.5 * delta, arm_j = rad_j - 0.5 * delta;
     const Vec3 w_a{wix[c], wiy[c], wiz[c]}, w_b{wjx[c], wjy[c], wjz[c]};
     const Vec3 w_rel = kUniform ? (rolling ? w_b : Vec3{}) : w_a - w_b;
-    const double r_star = kUniform ? uniform.radius : ri[c] * rj[c] / (ri[c] + rj[c]);
-    const double m_star = kUniform ? uniform.mass : mi[c] * mj[c] / (mi[c] + mj[c]);
+    const double r_star = kUniform ? uniform.radius : rs[c];
+    const double m_star = kUniform ? uniform.mass : ms[c];
     const ContactResponse r = mindlin_tangential_stage(params, st, delta, normal, v_rel, w_rel, r_star, m_star, dt);
     const Vec3 ft = r.tangential_elastic + r.tangential_damping;
     const Vec3 f = ft - r.normal * normal;

@@ -6,8 +6,8 @@
 //      one is queued as one word (i, slot, whether its history is valid), in dense beds without
 //      a branch on the test;
 //   2. load (flush): for each kept slot, j from the neighbour list, the separation d = x_j - x_i,
-//      velocities, spins, history (zero unless valid) and, for unequal spheres, radii and masses
-//      are copied into the batch, one array per quantity (structure of arrays);
+//      velocities, spins, history (zero unless valid) and, for unequal spheres, the radii, R* and
+//      m* are copied into the batch, one array per quantity (structure of arrays);
 //   3. law (flush): for every contact in the batch, the same arithmetic in every lane
 //        dist = |d|, n = d / dist, delta = r_i + r_j - dist, arms a_i = r_i - delta/2, a_j = r_j - delta/2,
 //        v_rel = v_i - v_j + (w_i a_i + w_j a_j) x n,  w_rel = w_i - w_j (equal spheres: equal
@@ -114,7 +114,7 @@ class PairContactBatch {
 
   // Inputs (loaded), then outputs (written by the law, read by the scatter).
   enum Field : int {
-    kDx, kDy, kDz, kRi, kRj, kMi, kMj, kVx, kVy, kVz, kWix, kWiy, kWiz, kWjx, kWjy, kWjz, kHx, kHy, kHz,
+    kDx, kDy, kDz, kRi, kRj, kRadiusStar, kMassStar, kVx, kVy, kVz, kWix, kWiy, kWiz, kWjx, kWjy, kWjz, kHx, kHy, kHz,
     kFx, kFy, kFz, kTix, kTiy, kTiz, kTjx, kTjy, kTjz,
     kNormalPower, kTangentialPower, kRollingPower, kSlip, kElastic, kOverlapRatio,
     // Between the law's two loops (with n over d, v_rel over v, the turned history over h).
