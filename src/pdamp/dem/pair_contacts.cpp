@@ -45,7 +45,7 @@ void PairContactBatch::load_pass(const PairSpheres& s) {
   }
 }
 
-template <bool kUniform>
+template <bool kUniform, bool kRolling>
 void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs& uniform, double dt) {
   const std::size_t n = size_;
   double* const base = storage_.data();
@@ -66,8 +66,12 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
   // Pass 3: the law, lane by lane (no sums across lanes: the ledger is summed in pass 4, in order),
   // as two loops, the normal stage and the tangential stage (contact_law.hpp). The first writes
   // n over d, v_rel over v_i - v_j and the turned history over the old one.
-  const ContactPairParams params = law;  // a copy: the stores below cannot change it
-  const bool rolling = params.rolling_friction > 0.0;
+  // A copy (the stores below cannot change it) in which, without rolling resistance, the rolling
+  // friction is the constant 0, so that the compiler drops the rolling terms from the loop (it
+  // would otherwise evaluate them in masked lanes, roots and divisions included).
+  ContactPairParams params = law;
+  if constexpr (!kRolling) params.rolling_friction = 0.0;
+  constexpr bool rolling = kRolling;
   double *__restrict nx = out(kDx), *__restrict ny = out(kDy), *__restrict nz = out(kDz);
   double *__restrict ux = out(kVx), *__restrict uy = out(kVy), *__restrict uz = out(kVz);
   double *__restrict sd = out(kDelta), *__restrict ss = out(kRootRadiusDelta), *__restrict sm = out(kRootMassRoot);
@@ -124,12 +128,13 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
 
 void PairContactBatch::flush(const ContactPairParams& law, const UniformPairs* uniform, double dt,
                              const PairSpheres& spheres, ContactSums& sums) {
+  const bool rolling = law.rolling_friction > 0.0;
   if (uniform != nullptr) {
     load_pass<true>(spheres);
-    law_pass<true>(law, *uniform, dt);
+    rolling ? law_pass<true, true>(law, *uniform, dt) : law_pass<true, false>(law, *uniform, dt);
   } else {
     load_pass<false>(spheres);
-    law_pass<false>(law, UniformPairs{}, dt);
+    rolling ? law_pass<false, true>(law, UniformPairs{}, dt) : law_pass<false, false>(law, UniformPairs{}, dt);
   }
   const std::size_t n = size_;
   const double* const base = storage_.data();

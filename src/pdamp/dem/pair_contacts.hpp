@@ -109,7 +109,7 @@ class PairContactBatch {
  private:
   template <bool kUniform>
   void load_pass(const PairSpheres& spheres);
-  template <bool kUniform>
+  template <bool kUniform, bool kRolling>
   void law_pass(const ContactPairParams& law, const UniformPairs& uniform, double dt);
 
   // Inputs (loaded), then outputs (written by the law, read by the scatter).

@@ -9,8 +9,11 @@
 
 namespace pdamp::dem {
 
-void WallContactBatch::flush(const ContactPairParams& law, const RigidPose& pose, double dt, Vec3* force,
-                             Vec3* torque, ContactHistory* histories, ContactSums& sums, WallSums& wall) {
+// The law over the batch, lane by lane. kRolling: with rolling resistance; without it the copy of
+// the parameters holds the constant 0, so that the compiler drops the rolling terms (it would
+// otherwise evaluate them in masked lanes, roots and divisions included).
+template <bool kRolling>
+void WallContactBatch::law_pass(const ContactPairParams& law, const RigidPose& pose, double dt) {
   const std::size_t n = size_;
   double* const base = storage_.data();
   const auto at = [base](Field f) { return base + f * kCapacity; };
@@ -27,7 +30,8 @@ void WallContactBatch::flush(const ContactPairParams& law, const RigidPose& pose
   double *__restrict pn = at(kNormalPower), *__restrict pt = at(kTangentialPower), *__restrict pr = at(kRollingPower);
   double *__restrict ps = at(kSlip), *__restrict pe = at(kElastic), *__restrict po = at(kOverlapRatio);
 
-  const ContactPairParams params = law;  // copies: the stores below cannot change them
+  ContactPairParams params = law;  // copies: the stores below cannot change them
+  if constexpr (!kRolling) params.rolling_friction = 0.0;
   const Vec3 wall_v = pose.velocity, wall_w = pose.angular_velocity;
   for (std::size_t c = 0; c < n; ++c) {
     const double delta = delta_of[c], r = radius[c];
@@ -56,6 +60,21 @@ void WallContactBatch::flush(const ContactPairParams& law, const RigidPose& pose
     pe[c] = q.elastic_energy;
     po[c] = delta / r;
   }
+}
+
+void WallContactBatch::flush(const ContactPairParams& law, const RigidPose& pose, double dt, Vec3* force,
+                             Vec3* torque, ContactHistory* histories, ContactSums& sums, WallSums& wall) {
+  law.rolling_friction > 0.0 ? law_pass<true>(law, pose, dt) : law_pass<false>(law, pose, dt);
+  const std::size_t n = size_;
+  const double* const base = storage_.data();
+  const auto at = [base](Field f) { return base + f * kCapacity; };
+  const double *__restrict hx = at(kHx), *__restrict hy = at(kHy), *__restrict hz = at(kHz);
+  const double *__restrict fx = at(kFx), *__restrict fy = at(kFy), *__restrict fz = at(kFz);
+  const double *__restrict tx = at(kTx), *__restrict ty = at(kTy), *__restrict tz = at(kTz);
+  const double *__restrict mx = at(kMx), *__restrict my = at(kMy), *__restrict mz = at(kMz);
+  const double *__restrict work = at(kWork);
+  const double *__restrict pn = at(kNormalPower), *__restrict pt = at(kTangentialPower), *__restrict pr = at(kRollingPower);
+  const double *__restrict ps = at(kSlip), *__restrict pe = at(kElastic), *__restrict po = at(kOverlapRatio);
 
   // Sums (powers and work times dt once per batch); the cavity takes -F.
   wall.force -= Vec3{lane_sum(fx, n), lane_sum(fy, n), lane_sum(fz, n)};

@@ -60,6 +60,9 @@ class WallContactBatch {
              ContactHistory* histories, ContactSums& sums, WallSums& wall);
 
  private:
+  template <bool kRolling>
+  void law_pass(const ContactPairParams& law, const RigidPose& pose, double dt);
+
   enum Field : int {
     kOverlap, kRadius, kMass, kNx, kNy, kNz, kCx, kCy, kCz, kVx, kVy, kVz, kWx, kWy, kWz, kHx, kHy, kHz,
     kFx, kFy, kFz, kTx, kTy, kTz, kMx, kMy, kMz, kWork,
