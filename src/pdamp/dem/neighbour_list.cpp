@@ -60,63 +60,69 @@ void NeighbourList::rebuild(const std::vector<Vec3>& x, const std::vector<double
     for (int a = 0; a < 3; ++a) dims[a] = std::max(1, static_cast<int>(std::floor((hi[a] - lo[a]) / cell)) + 1);
   }
   const std::size_t ncell = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
-  auto cell_of = [&](const Vec3& p, int c[3]) {
-    for (int a = 0; a < 3; ++a) c[a] = std::min(dims[a] - 1, static_cast<int>((p[a] - lo[a]) / cell));
+  // Each sphere's cell, once (coordinates and flat index x + X (y + Y z)).
+  sphere_cells_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    int c[3];
+    for (int a = 0; a < 3; ++a) c[a] = std::min(dims[a] - 1, static_cast<int>((x[i][a] - lo[a]) / cell));
+    sphere_cells_[i] = {c[0], c[1], c[2]};
+  }
+  const auto flat_cell = [&](int cx, int cy, int cz) {
+    return (static_cast<std::size_t>(cz) * dims[1] + cy) * dims[0] + cx;
   };
   cell_start_.assign(ncell + 1, 0);
   cell_items_.resize(n);
   std::vector<std::uint32_t>& start = cell_start_;
   for (std::size_t i = 0; i < n; ++i) {
-    int c[3];
-    cell_of(x[i], c);
-    ++start[(static_cast<std::size_t>(c[2]) * dims[1] + c[1]) * dims[0] + c[0] + 1];
+    const CellCoord& c = sphere_cells_[i];
+    ++start[flat_cell(c.x, c.y, c.z) + 1];
   }
   for (std::size_t k = 0; k < ncell; ++k) start[k + 1] += start[k];
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i) {
-      int c[3];
-      cell_of(x[i], c);
-      cell_items_[fill[(static_cast<std::size_t>(c[2]) * dims[1] + c[1]) * dims[0] + c[0]]++] =
-          static_cast<std::uint32_t>(i);
+      const CellCoord& c = sphere_cells_[i];
+      cell_items_[fill[flat_cell(c.x, c.y, c.z)]++] = static_cast<std::uint32_t>(i);
     }
   }
-  // Rows: neighbours j > i within the cut-off, sorted; history merged from the old rows.
-  std::vector<std::uint32_t> row;
+  // Rows: neighbours j > i within the cut-off, sorted; history merged from the old rows. The
+  // three cells x-1, x, x+1 of a line of the stencil are adjacent in the flat numbering, so their
+  // items are one contiguous range: nine ranges per sphere, scanned without a branch on the tests
+  // (a candidate is written at the end of the row, which advances only when it is kept).
+  std::vector<std::uint32_t>& row = row_;
   for (std::size_t i = 0; i < n; ++i) {
-    row.clear();
-    int c[3];
-    cell_of(x[i], c);
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int cz = c[2] + dz;
-      if (cz < 0 || cz >= dims[2]) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int cy = c[1] + dy;
-        if (cy < 0 || cy >= dims[1]) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int cx = c[0] + dx;
-          if (cx < 0 || cx >= dims[0]) continue;
-          const std::size_t k = (static_cast<std::size_t>(cz) * dims[1] + cy) * dims[0] + cx;
-          // A cell's items are in increasing order (filled by index): only those after i.
-          const std::uint32_t* first = cell_items_.data() + start[k];
-          const std::uint32_t* last = cell_items_.data() + start[k + 1];
-          for (const std::uint32_t* q = std::upper_bound(first, last, static_cast<std::uint32_t>(i)); q < last; ++q) {
-            const std::uint32_t j = *q;
-            const double cut = r[i] + r[j] + skin_;
-            if (norm2(x[j] - x[i]) < cut * cut) row.push_back(j);
-          }
+    const CellCoord c = sphere_cells_[i];
+    const int x0 = std::max(c.x - 1, 0), x1 = std::min(c.x + 1, dims[0] - 1);
+    const int y0 = std::max(c.y - 1, 0), y1 = std::min(c.y + 1, dims[1] - 1);
+    const int z0 = std::max(c.z - 1, 0), z1 = std::min(c.z + 1, dims[2] - 1);
+    std::size_t candidates = 0;
+    for (int cz = z0; cz <= z1; ++cz)
+      for (int cy = y0; cy <= y1; ++cy) candidates += start[flat_cell(x1, cy, cz) + 1] - start[flat_cell(x0, cy, cz)];
+    if (row.size() < candidates) row.resize(candidates);
+    const Vec3 xi = x[i];
+    const double ri_skin = r[i] + skin_;
+    const auto self = static_cast<std::uint32_t>(i);
+    std::size_t kept = 0;
+    for (int cz = z0; cz <= z1; ++cz)
+      for (int cy = y0; cy <= y1; ++cy) {
+        const std::uint32_t* last = cell_items_.data() + start[flat_cell(x1, cy, cz) + 1];
+        for (const std::uint32_t* q = cell_items_.data() + start[flat_cell(x0, cy, cz)]; q < last; ++q) {
+          const std::uint32_t j = *q;
+          const double cut = ri_skin + r[j];
+          row[kept] = j;
+          kept += (j > self) & (norm2(x[j] - xi) < cut * cut);
         }
       }
-    }
-    std::sort(row.begin(), row.end());
+    std::sort(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(kept));
     // Merge the history of pairs that were listed before.
     std::uint32_t old = i < rows() ? offsets_[i] : 0;
     const std::uint32_t old_end = i < rows() ? offsets_[i + 1] : 0;
-    for (std::uint32_t j : row) {
+    for (std::size_t q = 0; q < kept; ++q) {
+      const std::uint32_t j = row[q];
       while (old < old_end && neighbours_[old] < j) ++old;
-      const bool kept = old < old_end && neighbours_[old] == j;
+      const bool listed_before = old < old_end && neighbours_[old] == j;
       new_neighbours_.push_back(j);
-      const bool valid = kept && marks_[old] != 0;
+      const bool valid = listed_before && marks_[old] != 0;
       new_histories_.push_back(valid ? histories_[old] : ContactHistory{});
       new_marks_.push_back(valid ? std::uint8_t{1} : std::uint8_t{0});
     }

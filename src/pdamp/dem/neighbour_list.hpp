@@ -60,7 +60,11 @@ class NeighbourList {
   std::vector<ContactHistory> histories_;
   std::vector<std::uint8_t> marks_;
   // Scratch, kept to avoid allocation per build.
-  std::vector<std::uint32_t> cell_start_, cell_items_, new_offsets_, new_neighbours_;
+  struct CellCoord {
+    int x, y, z;
+  };
+  std::vector<CellCoord> sphere_cells_;
+  std::vector<std::uint32_t> cell_start_, cell_items_, row_, new_offsets_, new_neighbours_;
   std::vector<ContactHistory> new_histories_;
   std::vector<std::uint8_t> new_marks_;
 };
