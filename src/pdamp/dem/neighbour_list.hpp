@@ -42,6 +42,7 @@ class NeighbourList {
   // Row i: entries [row_begin(i), row_begin(i+1)) of neighbour() and history().
   std::uint32_t row_begin(std::size_t i) const { return offsets_[i]; }
   std::size_t rows() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  const std::vector<std::uint32_t>& row_offsets() const { return offsets_; }  // rows() + 1 entries
   const std::vector<std::uint32_t>& neighbours() const { return neighbours_; }
   std::vector<ContactHistory>& histories() { return histories_; }
   const std::vector<ContactHistory>& histories() const { return histories_; }

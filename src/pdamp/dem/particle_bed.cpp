@@ -300,23 +300,28 @@ void ParticleBed::particle_contacts_pass(double dt) {
   const UniformPairs* uniform = kUniform ? &uniform_pairs_ : nullptr;
   batch.keep_spin_difference(law.rolling_friction > 0.0);
   const double r0 = uniform_pairs_.smaller_radius, reach2 = 4.0 * r0 * r0;  // (2 r)^2
+  const std::uint32_t* row_start = neighbours_.row_offsets().data();  // a local: the mark stores could alias
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 xi = x[i];
     const double ri = radius[i];
-    const std::uint32_t end = neighbours_.row_begin(i + 1);
-    // The row in chunks that fit the batch (one chunk unless the row is longer than the batch).
-    for (std::uint32_t k = neighbours_.row_begin(i); k < end;) {
-      if (batch.room() < std::min<std::size_t>(end - k, PairContactBatch::kCapacity))
-        batch.flush(law, uniform, dt, spheres, sums);
-      const std::uint32_t stop = k + static_cast<std::uint32_t>(std::min<std::size_t>(end - k, batch.room()));
-      batch.offer_slots<kBranchFree>(static_cast<std::uint32_t>(i), k, stop, mark, [&](std::uint32_t slot) {
-        const std::uint32_t j = partner[slot];
-        const double sum_r = kUniform ? 0.0 : ri + radius[j];
-        return norm2(x[j] - xi) < (kUniform ? reach2 : sum_r * sum_r);
-      });
+    const auto touching = [&](std::uint32_t slot) {
+      const std::uint32_t j = partner[slot];
+      const double sum_r = kUniform ? 0.0 : ri + radius[j];
+      return norm2(x[j] - xi) < (kUniform ? reach2 : sum_r * sum_r);
+    };
+    const auto row = static_cast<std::uint32_t>(i);
+    std::uint32_t k = row_start[i];
+    const std::uint32_t end = row_start[i + 1];
+    // More slots than the batch has room for: it is filled, evaluated and emptied (the scatter
+    // keeps the listed order across batches).
+    while (end - k > batch.room()) {
+      const std::uint32_t stop = k + static_cast<std::uint32_t>(batch.room());
+      batch.offer_slots<kBranchFree>(row, k, stop, mark, touching);
       k = stop;
+      batch.flush(law, uniform, dt, spheres, sums);
     }
+    batch.offer_slots<kBranchFree>(row, k, end, mark, touching);
   }
   batch.flush(law, uniform, dt, spheres, sums);
   dense_pairs_ = 10 * (sums.count - contact_count_) > neighbours_.pair_count();
