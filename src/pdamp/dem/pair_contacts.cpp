@@ -72,6 +72,8 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
   ContactPairParams params = law;
   if constexpr (!kRolling) params.rolling_friction = 0.0;
   constexpr bool rolling = kRolling;
+  // Equal arms and no rolling torque: T_j = T_i (the scatter adds the one to both spheres).
+  constexpr bool kSameTorque = kUniform && !kRolling;
   double *__restrict nx = out(kDx), *__restrict ny = out(kDy), *__restrict nz = out(kDz);
   double *__restrict ux = out(kVx), *__restrict uy = out(kVy), *__restrict uz = out(kVz);
   double *__restrict sd = out(kDelta), *__restrict ss = out(kRootRadiusDelta), *__restrict sm = out(kRootMassRoot);
@@ -113,7 +115,7 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
     const Vec3 t_i = nxt * arm_i + r.rolling_torque, t_j = nxt * arm_j - r.rolling_torque;
     fx[c] = f.x, fy[c] = f.y, fz[c] = f.z;
     tix[c] = t_i.x, tiy[c] = t_i.y, tiz[c] = t_i.z;
-    tjx[c] = t_j.x, tjy[c] = t_j.y, tjz[c] = t_j.z;
+    if constexpr (!kSameTorque) tjx[c] = t_j.x, tjy[c] = t_j.y, tjz[c] = t_j.z;
     hx[c] = r.history.x, hy[c] = r.history.y, hz[c] = r.history.z;
     pn[c] = (r.normal - r.elastic_normal) * st.vn;
     pt[c] = -dot(r.tangential_damping, v_rel);
@@ -154,20 +156,27 @@ void PairContactBatch::flush(const ContactPairParams& law, const UniformPairs* u
   for (std::size_t c = 0; c < n; ++c) largest = std::max(largest, ratio[c]);
   const double max_ratio = std::max(sums.max_overlap_ratio, uniform ? largest / uniform->smaller_radius : largest);
 
-  // Pass 4: scatter, in the order the pairs were listed.
+  // Pass 4: scatter, in the order the pairs were listed (T_j read from T_i where they are the same,
+  // law_pass).
   Vec3* const force = spheres.force;
   Vec3* const torque = spheres.torque;
   ContactHistory* const histories = spheres.histories;
-  for (std::size_t c = 0; c < n; ++c) {
-    const std::uint64_t word = queued_[c];
-    const auto i = static_cast<std::uint32_t>(word >> 32), j = partner_[c];
-    const Vec3 f{fx[c], fy[c], fz[c]};
-    force[i] += f;
-    force[j] -= f;
-    torque[i] += Vec3{tix[c], tiy[c], tiz[c]};
-    torque[j] += Vec3{tjx[c], tjy[c], tjz[c]};
-    histories[static_cast<std::uint32_t>(word) >> 1].tangential_displacement = {hx[c], hy[c], hz[c]};
-  }
+  const auto scatter = [&](const double* __restrict ujx, const double* __restrict ujy, const double* __restrict ujz) {
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::uint64_t word = queued_[c];
+      const auto i = static_cast<std::uint32_t>(word >> 32), j = partner_[c];
+      const Vec3 f{fx[c], fy[c], fz[c]};
+      force[i] += f;
+      force[j] -= f;
+      torque[i] += Vec3{tix[c], tiy[c], tiz[c]};
+      torque[j] += Vec3{ujx[c], ujy[c], ujz[c]};
+      histories[static_cast<std::uint32_t>(word) >> 1].tangential_displacement = {hx[c], hy[c], hz[c]};
+    }
+  };
+  if (uniform != nullptr && !rolling)
+    scatter(tix, tiy, tiz);
+  else
+    scatter(tjx, tjy, tjz);
   // Dissipated powers times dt, once per batch.
   sums.dissipation.normal_damping += total[0] * dt;
   sums.dissipation.tangential_damping += total[1] * dt;
