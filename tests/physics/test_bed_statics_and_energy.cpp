@@ -120,45 +120,5 @@ TEST(BedPaths, EqualSphereAndGeneralPathsAgree) {
   EXPECT_NEAR(b.ledger().dissipated() / a.ledger().dissipated(), 1.0, 1e-9);
 }
 
-TEST(BedPaths, PendingHalfKickEqualsKickEveryStep) {
-  // A step leaves its last half kick to the next step's first pass; reading the spheres applies
-  // it at once. Reading them after every step (the kick applied step by step) and reading them
-  // only at the end (the kicks folded into the next passes) perform the same floating-point
-  // operations in the same order, so both beds must agree bit for bit, for equal spheres (flat
-  // arrays) and for unequal ones. A pending kick lost, applied twice or with the wrong dt/2
-  // changes the velocities by F dt / (2 m), about 1e-4 of them in this dense thrown bed.
-  for (const bool unequal : {false, true}) {
-    auto s = test::steel_box({0.016, 0.016, 0.04}, 64, 0.002, 0.6, 0.3, 2.0e8);
-    const Vec3 g{0, 0, -9.81};
-    dem::ParticleBed a = dem::make_bed(s, g);
-    Rng rng(5);
-    dem::insert_particles(a, s.radii, s.density, g, rng, "test");
-    for (auto& v : a.particles().velocity) v = {rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)};
-    if (unequal) a.particles().radius.back() *= 0.9;
-    const double dt = test::rayleigh_dt(s, 0.2);
-    a.prepare(a.pose(), dt);
-    dem::ParticleBed b = a;
-    double kinetic_every_step = 0.0;
-    for (int k = 0; k < 300; ++k) {
-      a.step(dt, a.pose());
-      b.step(dt, b.pose());
-      kinetic_every_step = a.energy_state().kinetic_translational;  // applies a's pending kick now
-    }
-    EXPECT_EQ(b.energy_state().kinetic_translational, kinetic_every_step) << "unequal " << unequal;
-    const dem::Particles& pa = a.particles();
-    const dem::Particles& pb = b.particles();
-    for (std::size_t i = 0; i < pa.size(); ++i) {
-      ASSERT_EQ(pa.velocity[i], pb.velocity[i]) << "sphere " << i << ", unequal " << unequal;
-      ASSERT_EQ(pa.angular_velocity[i], pb.angular_velocity[i]) << "sphere " << i << ", unequal " << unequal;
-      ASSERT_EQ(pa.position[i], pb.position[i]) << "sphere " << i << ", unequal " << unequal;
-    }
-    // A last step after the reads: both continue from v_{n+1} without a second kick.
-    a.step(dt, a.pose());
-    b.step(dt, b.pose());
-    EXPECT_EQ(a.particles().velocity[0], b.particles().velocity[0]) << "unequal " << unequal;
-    EXPECT_GT(a.contact_count(), 0u);
-  }
-}
-
 }  // namespace
 }  // namespace pdamp

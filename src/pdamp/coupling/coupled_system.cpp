@@ -28,7 +28,7 @@ CoupledSystem::CoupledSystem(const CoupledStructure& structure, std::vector<dem:
 
 bool CoupledSystem::has_particles() const {
   for (const auto& b : beds_)
-    if (b.size() > 0) return true;
+    if (b.particles().size() > 0) return true;
   return false;
 }
 
@@ -153,7 +153,7 @@ void CoupledSystem::step() {
       qdot_sub_ = qdot_start_ + s * (qdot_ - qdot_start_ + particle_load_ * h);  // predicted at s = 1
       const double t = t0 + s * dt_;
       for (std::size_t c = 0; c < beds_.size(); ++c) {
-        if (beds_[c].size() == 0) continue;
+        if (beds_[c].particles().size() == 0) continue;
         beds_[c].step(dem_dt(), pose_at(c, q_sub_, qdot_sub_, t));
         if (structure_.base_excitation)  // the walls' base velocity -a/w cos(w t) e works on the particles
           ledger_.base_work += dot(-beds_[c].wall_load().force, structure_.excitation_direction) *

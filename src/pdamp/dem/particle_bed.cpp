@@ -24,7 +24,6 @@ ParticleBed::ParticleBed(CavityGeometry geometry, const RigidPose& pose, BedCont
     : geometry_(geometry), pose_(pose), contacts_(contacts), gravity_(gravity) {}
 
 void ParticleBed::prepare(const RigidPose& pose, double dt) {
-  complete_kick();
   pose_ = pose;
   const std::size_t n = particles_.size();
   r_min_ = n ? *std::min_element(particles_.radius.begin(), particles_.radius.end()) : 0.0;
@@ -60,20 +59,19 @@ void ParticleBed::prepare(const RigidPose& pose, double dt) {
 // Inside the cavity (a non-finite position is not: it fails every comparison of contains()).
 inline bool ParticleBed::inside(const Vec3& local) const { return geometry_.contains(local); }
 
-// One central-difference step, in the order the physics happens (advance() does the kicks, drift,
+// One central-difference step, in the order the physics happens (advance() does the kick, drift,
 // predictor and the tests at the new positions).
 void ParticleBed::step(double dt, const RigidPose& pose_next) {
   pose_ = pose_next;                          // walls at t_{n+1}, for the containment test
-  const Advance a = advance(dt);              // v_n (last step's pending kick), v_{n+1/2}, x_{n+1}, v*, w*; tests
+  const Advance a = advance(dt);              // v_{n+1/2}, x_{n+1}, v*, w*; containment, displacement
   if (a.lost < particles_.size()) throw lost_particle(a.lost);  // a lost sphere stops the run
   neighbours_.update(particles_.position, particles_.radius, a.moved);  // rebuild past skin/2
   contact_forces(dt);                         // F_{n+1}, wall load, ledger
-  pending_kick_ = 0.5 * dt;                   // v_{n+1}, w_{n+1}: in the next advance(), or on access
+  kick(0.5 * dt);                             // v_{n+1}, w_{n+1}
   ++steps_;
 }
 
-// Per sphere: the last step's pending half kick v_n = v_{n-1/2} + F_n/m dt_{n-1}/2 (if any), the kick
-// to v_{n+1/2} = v_n + F_n/m dt/2, the drift x_{n+1} = x_n + v_{n+1/2} dt,
+// Per sphere: the kick to v_{n+1/2} = v_n + F_n/m dt/2, the drift x_{n+1} = x_n + v_{n+1/2} dt,
 // the predictor v* = v_{n+1/2} + F_n/m dt/2 (w, w* likewise), F and T reset to gravity for the
 // contact loops (advance_motion); then the containment test at the pose of t_{n+1}, the
 // neighbour list's displacement test and the near-wall marks (advance_tests).
@@ -106,8 +104,6 @@ void ParticleBed::advance_motion(double dt, bool predict) {
   Particles& p = particles_;
   const std::size_t n = p.size();
   const double h = 0.5 * dt;
-  const double pending = pending_kick_;
-  pending_kick_ = 0.0;
   const double predict_scale = predict ? 1.0 : 0.0;
   Vec3* __restrict f = p.force.data();
   Vec3* __restrict t = p.torque.data();
@@ -123,13 +119,11 @@ void ParticleBed::advance_motion(double dt, bool predict) {
     double* __restrict wpf = flat(predicted_angular_velocity_);
     const double hm = n ? h * inverse_mass_[0] : 0.0, hi = n ? h * inverse_inertia_[0] : 0.0;
     const double hm_p = hm * predict_scale, hi_p = hi * predict_scale;
-    const double km = n ? pending * inverse_mass_[0] : 0.0, ki = n ? pending * inverse_inertia_[0] : 0.0;
     const std::size_t m = 3 * n;
 #pragma GCC ivdep
     for (std::size_t q = 0; q < m; ++q) {
       const double fq = ff[q], tq = tf[q];
-      const double vn = vf[q] + fq * km, wn = wf[q] + tq * ki;  // the pending half kick (km = ki = 0: none)
-      const double vq = vn + fq * hm, wq = wn + tq * hi;
+      const double vq = vf[q] + fq * hm, wq = wf[q] + tq * hi;
       vf[q] = vq;
       wf[q] = wq;
       xf[q] += vq * dt;
@@ -151,9 +145,8 @@ void ParticleBed::advance_motion(double dt, bool predict) {
     for (std::size_t i = 0; i < n; ++i) {
       const double hm = h * inv_m[i], hi = h * inv_i[i];
       const Vec3 fi = f[i], ti = t[i];
-      const Vec3 vn = v[i] + fi * (pending * inv_m[i]), wn = w[i] + ti * (pending * inv_i[i]);  // pending half kick
-      const Vec3 vi = vn + fi * hm;
-      const Vec3 wi = wn + ti * hi;
+      const Vec3 vi = v[i] + fi * hm;
+      const Vec3 wi = w[i] + ti * hi;
       const Vec3 xi = x[i] + vi * dt;
       const Vec3 vpi = vi + fi * (hm * predict_scale), wpi = wi + ti * (hi * predict_scale);
       const Vec3 gi = g * mass[i];
@@ -198,16 +191,9 @@ bool ParticleBed::advance_tests(bool& moved) {
   return outside != 0;
 }
 
-// The half kick a step left pending, if any (see particles()).
-void ParticleBed::complete_kick() const {
-  if (pending_kick_ == 0.0) return;
-  kick(pending_kick_);
-  pending_kick_ = 0.0;
-}
-
 // v_{n+1} = v_{n+1/2} + F_{n+1}/m h, w likewise (vectorised; flat, as in advance_motion, for
 // equal spheres).
-void ParticleBed::kick(double h) const {
+void ParticleBed::kick(double h) {
   Particles& p = particles_;
   const std::size_t n = p.size();
   if (equal_spheres_) {
@@ -407,7 +393,6 @@ void ParticleBed::wall_contacts(double dt) {
 }
 
 EnergyState ParticleBed::energy_state() const {
-  complete_kick();
   EnergyState e;
   const Particles& p = particles_;
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -44,13 +44,8 @@ class ParticleBed {
  public:
   ParticleBed(CavityGeometry geometry, const RigidPose& pose, BedContacts contacts, const Vec3& gravity);
 
-  // The spheres at the end of the last step. A step leaves its last half kick (v_{n+1} =
-  // v_{n+1/2} + F_{n+1}/m dt/2, w likewise) to the next step, whose first pass applies it together
-  // with its own first half kick (one pass over the arrays instead of two, the same arithmetic);
-  // reading the spheres here, or energy_state(), applies it first.
-  Particles& particles() { complete_kick(); return particles_; }
-  const Particles& particles() const { complete_kick(); return particles_; }
-  std::size_t size() const { return particles_.size(); }
+  Particles& particles() { return particles_; }
+  const Particles& particles() const { return particles_; }
   const CavityGeometry& geometry() const { return geometry_; }
   const RigidPose& pose() const { return pose_; }
   const Vec3& gravity() const { return gravity_; }
@@ -87,8 +82,7 @@ class ParticleBed {
   SimulationError lost_particle(std::size_t i) const;
   void check_contained() const;
   void start_forces(double half_dt);
-  void kick(double half_dt) const;
-  void complete_kick() const;
+  void kick(double half_dt);
   void contact_forces(double dt);
   void particle_contacts(double dt);
   template <bool kUniform, bool kBranchFree>
@@ -99,10 +93,7 @@ class ParticleBed {
   RigidPose pose_;
   BedContacts contacts_;
   Vec3 gravity_;
-  // Mutable for the half kick that a step leaves pending (see particles()): applying it changes
-  // no observable state, so the const accessors may.
-  mutable Particles particles_;
-  mutable double pending_kick_ = 0.0;  // dt/2 of the half kick still to be applied (0: none)
+  Particles particles_;
   NeighbourList neighbours_;
   std::vector<Vec3> predicted_velocity_, predicted_angular_velocity_;  // v*, w* (see above)
   bool forces_valid_ = false;                 // force/torque hold F_n (for the predictor)

@@ -29,7 +29,7 @@ Snapshot snapshot(const coupling::CoupledSystem& s) {
     out.particles.particle_particle += b.ledger().particle_particle;
     out.particles.particle_wall += b.ledger().particle_wall;
     out.particles.wall_work += b.ledger().wall_work;
-    if (b.size() > 0) out.particle_energy += b.energy_state().total();
+    if (b.particles().size() > 0) out.particle_energy += b.energy_state().total();
   }
   return out;
 }
