@@ -72,8 +72,7 @@ void PairContactBatch::law_pass(const ContactPairParams& law, const UniformPairs
   ContactPairParams params = law;
   if constexpr (!kRolling) params.rolling_friction = 0.0;
   constexpr bool rolling = kRolling;
-  // Equal arms and no rolling torque: T_j = T_i (the scatter adds the one to both spheres).
-  constexpr bool kSameTorque = kUniform && !kRolling;
+  constexpr bool kSameTorque = same_torque(kUniform, kRolling);
   double *__restrict nx = out(kDx), *__restrict ny = out(kDy), *__restrict nz = out(kDz);
   double *__restrict ux = out(kVx), *__restrict uy = out(kVy), *__restrict uz = out(kVz);
   double *__restrict sd = out(kDelta), *__restrict ss = out(kRootRadiusDelta), *__restrict sm = out(kRootMassRoot);
@@ -173,7 +172,7 @@ void PairContactBatch::flush(const ContactPairParams& law, const UniformPairs* u
       histories[static_cast<std::uint32_t>(word) >> 1].tangential_displacement = {hx[c], hy[c], hz[c]};
     }
   };
-  if (uniform != nullptr && !rolling)
+  if (same_torque(uniform != nullptr, rolling))
     scatter(tix, tiy, tiz);
   else
     scatter(tjx, tjy, tjz);

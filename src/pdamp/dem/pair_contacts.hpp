@@ -109,6 +109,8 @@ class PairContactBatch {
  private:
   template <bool kUniform>
   void load_pass(const PairSpheres& spheres);
+  // Equal arms and no rolling torque: T_j = T_i, stored once by the law and added to both spheres.
+  static constexpr bool same_torque(bool uniform, bool rolling) { return uniform && !rolling; }
   template <bool kUniform, bool kRolling>
   void law_pass(const ContactPairParams& law, const UniformPairs& uniform, double dt);
 
