@@ -59,9 +59,47 @@ struct ShellElement {
   int section = 0;
 };
 
+// A flat three-node shell (bending, membrane and drilling), see shell_tri3.hpp. Nodes
+// counter-clockwise seen from the side the normal points to.
+struct TriShellElement {
+  std::array<int, 3> nodes{};
+  int section = 0;
+};
+
 struct BeamElement {
   std::array<int, 2> nodes{};
   int section = 0;
+};
+
+// A scalar spring between two global DOFs (6 * node + component), or from one DOF to the ground
+// when dof_b < 0 (Nastran CELAS1/CELAS2). Stiffness in N/m or N m/rad.
+struct DofSpring {
+  int dof_a = -1;
+  int dof_b = -1;
+  double stiffness = 0.0;
+};
+
+// DOF components as a bit mask: bit c (0..5) set = component c (ux, uy, uz, rx, ry, rz) takes
+// part. Nastran's component strings "123456" map to bits 0..5.
+using ComponentMask = unsigned;
+inline constexpr ComponentMask kAllComponents = 0x3Fu;
+
+// A rigid element (Nastran RBE2): the chosen components of every dependent node follow the rigid
+// motion of the independent node, u_d = u_i + r_i x (x_d - x_i), r_d = r_i.
+struct RigidLink {
+  int independent = -1;
+  std::vector<int> dependent;
+  ComponentMask components = kAllComponents;
+};
+
+// An interpolation element (Nastran RBE3): the reference node's chosen components follow the
+// weighted least-squares rigid fit of the motions of the independent nodes (it adds no stiffness).
+struct InterpolationLink {
+  int reference = -1;
+  ComponentMask reference_components = 0x7u;
+  std::vector<int> nodes;
+  std::vector<double> weights;
+  std::vector<ComponentMask> node_components;  // per node, usually 123
 };
 
 // A linear spring from a node to the (fixed) ground, diagonal in the global frame.
@@ -96,10 +134,17 @@ struct Model {
   std::vector<ShellSection> shell_sections;
   std::vector<BeamSection> beam_sections;
   std::vector<ShellElement> shells;
+  std::vector<TriShellElement> triangles;
   std::vector<BeamElement> beams;
   std::map<std::string, std::vector<int>> node_sets;
   std::vector<bool> fixed;  // per global DOF (6 * nodes.size()); true = held at zero
   std::vector<GroundSpring> springs;
+  std::vector<DofSpring> dof_springs;
+  std::vector<RigidLink> rigid_links;
+  std::vector<InterpolationLink> interpolation_links;
+  // The labels nodes carry in the file they were read from (empty for built-in models), so that
+  // reports and errors name a node as the user knows it.
+  std::vector<long long> node_labels;
   std::vector<PointMass> point_masses;
   // Lumped SDOF-style terms added straight to the diagonals (the sdof builder uses these).
   std::vector<std::pair<int, double>> dof_mass;       // (global DOF, kg or kg m^2)
