@@ -59,6 +59,26 @@ TEST(FrfStudy, IndependentAndContinuationSweeps) {
       EXPECT_NEAR(p.responses[0].displacement.amplitude * std::hypot(k - m * w * w, cd * w) / 2.0, 1.0, 1e-9);
     }
     EXPECT_NEAR(r.cases[0].reduction_db, 0.0, 1e-9);
+    // The empty structure's peak is maximised on its modal FRF, not read off the 2 Hz grid: the
+    // SDOF's peak is at w_n sqrt(1 - 2 zeta^2) with |X|/F = 1 / (2 zeta k sqrt(1 - zeta^2)).
+    // The search narrows its bracket to 1e-12 f, so 1e-6 leaves six orders of margin; the grid
+    // peak (19 Hz, 0.07 Hz off) would miss the amplitude by about 1 %.
+    {
+      const double k = 7895.6835, m = 0.55, z = 0.02, wn = std::sqrt(k / m);
+      const double fr = wn * std::sqrt(1 - 2 * z * z) / (2 * M_PI), xr = 1.0 / (2 * z * k * std::sqrt(1 - z * z));
+      const auto& bp = r.baseline_peak;
+      EXPECT_TRUE(bp.interior);
+      EXPECT_NEAR(bp.frequency / fr, 1.0, 1e-6);
+      EXPECT_NEAR(bp.amplitude / xr, 1.0, 1e-6);
+      EXPECT_NEAR(r.cases[0].exact_reference_peak / (2.0 * xr), 1.0, 1e-6);
+      // Half-power points lie on |X| = X_r / sqrt 2 (to the bisection width); their bandwidth
+      // gives zeta to O(zeta^2) = 4e-4 relative, so 1 % separates it from a wrong bracket.
+      const auto amp = [&](double f) { const double w = 2 * M_PI * f; return 1.0 / std::hypot(k - m * w * w, 2 * z * std::sqrt(k * m) * w); };
+      ASSERT_TRUE(bp.resolved);
+      EXPECT_NEAR(amp(bp.half_power_low) * std::sqrt(2.0) / xr, 1.0, 1e-8);
+      EXPECT_NEAR(amp(bp.half_power_high) * std::sqrt(2.0) / xr, 1.0, 1e-8);
+      EXPECT_NEAR(bp.damping_ratio / z, 1.0, 0.01);
+    }
     // The particle case ran in the time domain at every frequency, in sweep order.
     ASSERT_EQ(r.cases[1].points.size(), 3u);
     EXPECT_EQ(r.cases[1].particles, 60u);

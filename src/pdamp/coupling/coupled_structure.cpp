@@ -8,6 +8,7 @@
 #include "pdamp/core/error.hpp"
 #include "pdamp/fem/attachments.hpp"
 #include "pdamp/fem/locate.hpp"
+#include "pdamp/fem/modal_receptance.hpp"
 #include "pdamp/fem/modal_solver.hpp"
 
 namespace pdamp::coupling {
@@ -122,7 +123,7 @@ void linear_steady_state(const CoupledStructure& s, double frequency, double amp
   for (int k = 0; k < n; ++k) {
     const double wk = s.modes.omega[k], z = s.modes.zeta[k];
     if (wk == 0.0) continue;
-    const std::complex<double> g = 1.0 / std::complex<double>(wk * wk - w * w, 2.0 * z * wk * w);
+    const std::complex<double> g = fem::modal_receptance(wk, z, w);
     const double q0 = s.unit_load[k] * amplitude;
     q[k] = q0 * g.imag();         // Im(G e^{i w t}) at t = 0
     qdot[k] = q0 * w * g.real();  // d/dt Im(G e^{i w t}) at t = 0
@@ -142,7 +143,7 @@ std::vector<std::complex<double>> linear_response(const CoupledStructure& s, dou
                            "clamp it or add springs to ground");
         continue;
       }
-      x += s.response_rows[r][k] * s.unit_load[k] / std::complex<double>(wk * wk - w * w, 2.0 * z * wk * w);
+      x += s.response_rows[r][k] * s.unit_load[k] * fem::modal_receptance(wk, z, w);
     }
     // Base excitation: add the base's own displacement, -a/w^2 along e, seen along e_r.
     if (s.base_excitation) x += -dot(s.response_directions[r], s.excitation_direction) / (w * w);
@@ -161,7 +162,7 @@ double linear_cavity_speed(const CoupledStructure& s, std::size_t c, double freq
     const double wk = s.modes.omega[k], z = s.modes.zeta[k];
     if (wk == 0.0) continue;
     const std::complex<double> qk =
-        s.unit_load[k] / std::complex<double>(wk * wk - w * w, 2.0 * z * wk * w) * std::complex<double>(0.0, w);
+        s.unit_load[k] * fem::modal_receptance(wk, z, w) * std::complex<double>(0.0, w);
     for (int a = 0; a < 6; ++a) v[a] += s.cavities[c].rows(a, k) * qk;
   }
   if (s.base_excitation)

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pdamp/fem/modal_integrator.hpp"
 
 namespace pdamp::coupling {
 
@@ -24,6 +23,7 @@ CoupledSystem::CoupledSystem(const CoupledStructure& structure, std::vector<dem:
   q_sub_.setZero(n);
   qdot_sub_.setZero(n);
   load_sum_.setZero(n);
+  external_load_.setZero(n);
 }
 
 bool CoupledSystem::has_particles() const {
@@ -39,12 +39,7 @@ void CoupledSystem::set_drive(double frequency, double amplitude, double dt, int
   dt_ = dt;
   substeps_ = std::max(1, substeps);
   time_ = 0.0;  // a new point starts its own clock: the drive is amplitude sin(w t)
-  const int n = structure_.num_modes();
-  a00_.resize(n), a01_.resize(n), a10_.resize(n), a11_.resize(n), b0_.resize(n), b1_.resize(n);
-  for (int k = 0; k < n; ++k) {
-    const fem::ModalTransition tr = fem::modal_transition(structure_.modes.omega[k], structure_.modes.zeta[k], dt);
-    a00_[k] = tr.a00, a01_[k] = tr.a01, a10_[k] = tr.a10, a11_[k] = tr.a11, b0_[k] = tr.b0, b1_[k] = tr.b1;
-  }
+  flow_ = fem::ModalIntegrator(structure_.modes, dt);
   // Continuation: the particles keep their state; the beds adopt the new step.
   for (std::size_t c = 0; c < beds_.size(); ++c) beds_[c].prepare(cavity_pose(c), dem_dt());
   update_particle_load();
@@ -132,15 +127,9 @@ void CoupledSystem::step() {
   q_start_ = q_;                                                      // 2. exact flow
   qdot_start_ = qdot_;
   const double e0 = structure_energy();
-  const double fext = drive(time_ + h);
-  double work = 0.0;
-  for (int k = 0; k < q_.size(); ++k) {
-    const double load = structure_.unit_load[k] * fext;
-    const double qn = a00_[k] * q_[k] + a01_[k] * qdot_[k] + b0_[k] * load;
-    qdot_[k] = a10_[k] * q_[k] + a11_[k] * qdot_[k] + b1_[k] * load;
-    work += load * (qn - q_[k]);
-    q_[k] = qn;
-  }
+  external_load_.noalias() = structure_.unit_load * drive(time_ + h);
+  flow_.advance(q_, qdot_, external_load_);
+  const double work = external_load_.dot(q_ - q_start_);
   ledger_.input_work += work;
   ledger_.damping += work - (structure_energy() - e0);
 

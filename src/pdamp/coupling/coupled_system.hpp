@@ -8,6 +8,7 @@
 // momentum exactly:
 //   1. q' += Q_p dt/2                       half kick with the particles' load of the last step
 //   2. (q, q') <- exact flow over dt of the damped modal oscillators under Q_ext(t + dt/2)
+//      (fem::ModalIntegrator::advance, the integrator the structure-only runs use)
 //   3. cavity poses at t + dt from q, with the velocity predicted as q' + Q_p dt/2
 //   4. every bed takes its DEM step to t + dt with its cavity at that pose (walls move)
 //   5. Q_p <- the beds' new wall loads projected on the modes
@@ -28,6 +29,7 @@
 
 #include "pdamp/coupling/coupled_structure.hpp"
 #include "pdamp/dem/particle_bed.hpp"
+#include "pdamp/fem/modal_integrator.hpp"
 
 namespace pdamp::coupling {
 
@@ -88,8 +90,9 @@ class CoupledSystem {
   std::vector<dem::DamperSetup> setups_;
   double frequency_ = 0.0, amplitude_ = 0.0, omega_drive_ = 0.0, dt_ = 0.0, time_ = 0.0;
   int substeps_ = 1;
-  Eigen::ArrayXd a00_, a01_, a10_, a11_, b0_, b1_;
-  Eigen::VectorXd q_, qdot_, qddot_, particle_load_, q_start_, qdot_start_, q_sub_, qdot_sub_, load_sum_;
+  fem::ModalIntegrator flow_{Eigen::VectorXd(), Eigen::VectorXd(), 0.0};  // step 2's exact flow
+  Eigen::VectorXd q_, qdot_, qddot_, particle_load_, q_start_, qdot_start_, q_sub_, qdot_sub_, load_sum_,
+      external_load_;
   StructureLedger ledger_;
 };
 

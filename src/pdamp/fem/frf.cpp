@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "pdamp/core/error.hpp"
+#include "pdamp/fem/modal_receptance.hpp"
 
 namespace pdamp::fem {
 
@@ -24,7 +25,7 @@ std::vector<FrfPoint> frequency_response(const ModalModel& modes, const ModalRow
     std::complex<double> h = 0;
     for (int k = 0; k < modes.num_modes(); ++k) {
       const double wk = modes.omega[k];
-      h += a[k] * b[k] / std::complex<double>(wk * wk - w * w, 2 * modes.zeta[k] * wk * w);
+      h += a[k] * b[k] * modal_receptance(wk, modes.zeta[k], w);
     }
     if (kind == ResponseKind::Velocity) h *= std::complex<double>(0, w);
     if (kind == ResponseKind::Acceleration) h *= -w * w;

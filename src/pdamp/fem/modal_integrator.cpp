@@ -100,10 +100,14 @@ ModalIntegrator::ModalIntegrator(const Eigen::VectorXd& omega, const Eigen::Vect
   q_ = v_ = acc_ = tmp_ = Eigen::VectorXd::Zero(n);
 }
 
+void ModalIntegrator::advance(Eigen::VectorXd& q, Eigen::VectorXd& qdot, const Eigen::VectorXd& f) {
+  tmp_.array() = a00_ * q.array() + a01_ * qdot.array() + b0_ * f.array();
+  qdot.array() = a10_ * q.array() + a11_ * qdot.array() + b1_ * f.array();
+  q.swap(tmp_);
+}
+
 void ModalIntegrator::step(const Eigen::VectorXd& f) {
-  tmp_.array() = a00_ * q_.array() + a01_ * v_.array() + b0_ * f.array();
-  v_.array() = a10_ * q_.array() + a11_ * v_.array() + b1_ * f.array();
-  q_.swap(tmp_);
+  advance(q_, v_, f);
   acc_.array() = f.array() - two_zeta_omega_ * v_.array() - omega2_ * q_.array();
   ++steps_;
 }

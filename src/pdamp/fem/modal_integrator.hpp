@@ -40,6 +40,10 @@ class ModalIntegrator {
 
   // Advance one step with the modal force Q held over it. No allocation.
   void step(const Eigen::VectorXd& modal_force);
+  // The same exact flow over one step applied to a state held by the caller (the coupled step,
+  // which kicks q' with the particles' load between flows). Leaves this integrator's own state
+  // alone. No allocation.
+  void advance(Eigen::VectorXd& q, Eigen::VectorXd& qdot, const Eigen::VectorXd& modal_force);
 
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot);
   void reset();  // q = q' = q'' = 0, t = 0

@@ -31,7 +31,9 @@ std::vector<CaseSummary> summarise_cases(const std::vector<CaseResult>& runs, st
     s.resonance_frequency = stat([](R r) { return r.peak.frequency; });
     s.peak_displacement = stat([](R r) { return r.peak.amplitude; });
     s.reference_peak = stat([](R r) { return r.reference_peak; });
+    s.exact_reference_peak = stat([](R r) { return r.exact_reference_peak; });
     s.reduction_db = stat([](R r) { return r.reduction_db; });
+    s.reduction_exact_db = stat([](R r) { return r.reduction_exact_db; });
     s.reduction_percent = stat([](R r) { return r.reduction_percent; });
     s.damping_ratio = stat([](R r) { return r.peak.damping_ratio; });
     s.power_at_resonance = stat([](R r) { return power_at_resonance(r); });

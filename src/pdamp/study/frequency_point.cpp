@@ -3,6 +3,7 @@
 #include <cmath>
 #include <complex>
 
+#include "pdamp/fem/modal_receptance.hpp"
 #include "pdamp/study/harmonic.hpp"
 
 namespace pdamp::study {
@@ -152,7 +153,7 @@ FrequencyPointResult linear_frequency_point(const coupling::CoupledStructure& s,
   for (int k = 0; k < s.num_modes(); ++k) {
     const double wk = s.modes.omega[k], z = s.modes.zeta[k];
     if (wk == 0.0) continue;
-    const double qa = std::abs(s.unit_load[k] * amplitude / std::complex<double>(wk * wk - w * w, 2 * z * wk * w));
+    const double qa = std::abs(s.unit_load[k] * amplitude * fem::modal_receptance(wk, z, w));
     damping_power += z * wk * (w * qa) * (w * qa);  // 1/2 * 2 zeta w_k * |q'|^2
   }
   r.energy.block_time = 1.0 / frequency;

@@ -1,5 +1,6 @@
 #include "pdamp/study/frf_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -47,6 +48,63 @@ PeakMetrics peak_metrics(const std::vector<double>& f, const std::vector<double>
     }
   }
   m.resolved = low && high;
+  if (m.resolved) m.damping_ratio = (m.half_power_high - m.half_power_low) / (2.0 * m.frequency);
+  return m;
+}
+
+namespace {
+
+constexpr double kRelativeWidth = 1e-12;
+
+// Golden-section search for the maximum of g on [a, b] (g unimodal there).
+double golden_maximum(const std::function<double(double)>& g, double a, double b) {
+  const double r = (std::sqrt(5.0) - 1.0) / 2.0;
+  double x1 = b - r * (b - a), x2 = a + r * (b - a), g1 = g(x1), g2 = g(x2);
+  while (b - a > kRelativeWidth * std::max(std::abs(a), std::abs(b))) {
+    if (g1 < g2) {
+      a = x1, x1 = x2, g1 = g2, x2 = a + r * (b - a), g2 = g(x2);
+    } else {
+      b = x2, x2 = x1, g2 = g1, x1 = b - r * (b - a), g1 = g(x1);
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+// Bisection for g(x) = level between `inside` (g > level) and `outside` (g <= level).
+double bisect_level(const std::function<double(double)>& g, double level, double inside, double outside) {
+  while (std::abs(outside - inside) > kRelativeWidth * std::max(std::abs(inside), std::abs(outside))) {
+    const double m = 0.5 * (inside + outside);
+    (g(m) > level ? inside : outside) = m;
+  }
+  return 0.5 * (inside + outside);
+}
+
+}  // namespace
+
+PeakMetrics exact_peak_metrics(const std::function<double(double)>& amplitude, double f_min, double f_max,
+                               const std::vector<double>& mode_frequencies) {
+  PeakMetrics m;
+  m.damping_ratio = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> f;
+  const int grid = f_max > f_min ? 4001 : 1;
+  for (int i = 0; i < grid; ++i) f.push_back(grid == 1 ? f_min : f_min + (f_max - f_min) * i / (grid - 1));
+  for (double fk : mode_frequencies)
+    if (fk > f_min && fk < f_max) f.push_back(fk);
+  std::sort(f.begin(), f.end());
+  std::vector<double> a(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) a[i] = amplitude(f[i]);
+  const std::size_t k = static_cast<std::size_t>(std::max_element(a.begin(), a.end()) - a.begin());
+  m.interior = k > 0 && k + 1 < f.size();
+  m.frequency = m.interior ? golden_maximum(amplitude, f[k - 1], f[k + 1]) : f[k];
+  m.amplitude = std::max(a[k], amplitude(m.frequency));
+  const double level = m.amplitude / std::sqrt(2.0);
+  std::size_t lo = k, hi = k;
+  while (lo > 0 && a[lo] > level) --lo;
+  while (hi + 1 < f.size() && a[hi] > level) ++hi;
+  const bool low = a[lo] <= level, high = a[hi] <= level;
+  if (low) m.half_power_low = bisect_level(amplitude, level, f[lo + 1], f[lo]);
+  if (high) m.half_power_high = bisect_level(amplitude, level, f[hi - 1], f[hi]);
+  m.resolved = m.interior && low && high;
   if (m.resolved) m.damping_ratio = (m.half_power_high - m.half_power_low) / (2.0 * m.frequency);
   return m;
 }

@@ -8,6 +8,13 @@
 //     a lightly damped linear SDOF to O(zeta^2); NaN (and `resolved` = false) when the sweep does
 //     not reach both half-power points.
 //   peak reduction against a reference peak X_0: 20 log10(X / X_0) dB and 100 (1 - X / X_0) %.
+// A curve known as a function (the empty structure's modal FRF) is not sampled but maximised:
+//   exact_peak_metrics brackets the largest maximum of |X(f)| on [f_min, f_max] from a grid that
+//   also holds every mode frequency in the band, then narrows the bracket by golden-section
+//   search until it is 1e-12 f wide (|X| is flat at the top, so the amplitude is then exact to
+//   machine precision), and finds the half-power frequencies by bisection on |X| - |X|_peak/sqrt 2
+//   to the same width. A peak at an end of the band is reported with interior = false.
+#include <functional>
 #include <vector>
 
 namespace pdamp::study {
@@ -22,6 +29,11 @@ struct PeakMetrics {
 };
 
 PeakMetrics peak_metrics(const std::vector<double>& frequencies, const std::vector<double>& amplitudes);
+
+// `amplitude(f)` must be continuous on [f_min, f_max]; `mode_frequencies` (Hz) may hold any
+// values (those outside the band are ignored).
+PeakMetrics exact_peak_metrics(const std::function<double(double)>& amplitude, double f_min, double f_max,
+                               const std::vector<double>& mode_frequencies);
 
 double reduction_db(double amplitude, double reference);
 double reduction_percent(double amplitude, double reference);

@@ -40,6 +40,8 @@ struct CaseResult {
   PeakMetrics peak;                          // first response point, displacement
   double reference_peak = 0.0;               // empty structure, same amplitude and sampling, m
   double reduction_db = 0.0, reduction_percent = 0.0;
+  double exact_reference_peak = 0.0;         // empty structure's true peak (maximised on its modal FRF), m
+  double reduction_exact_db = 0.0;           // peak against exact_reference_peak, dB
   std::size_t resonance_point = 0;           // index into points of the sample nearest the peak
   bool all_settled = true;
 };
@@ -49,7 +51,7 @@ struct CaseSummary {
   StudyCase info;
   std::size_t seeds = 0;  // K
   SampleStatistic particles, particle_mass, dt, resonance_frequency, peak_displacement, reference_peak,
-      reduction_db, reduction_percent, damping_ratio, power_at_resonance;
+      exact_reference_peak, reduction_db, reduction_exact_db, reduction_percent, damping_ratio, power_at_resonance;
   bool all_settled = true;
 };
 
@@ -74,7 +76,7 @@ struct FrfStudyResult {
   std::vector<double> frequencies_hz;    // the structure's natural frequencies (kept modes)
   std::vector<double> baseline_frequencies;  // fine grid over the sweep range
   std::vector<double> baseline_amplitude;    // empty structure, per unit excitation, first response
-  PeakMetrics baseline_peak;                 // per unit excitation (fine grid)
+  PeakMetrics baseline_peak;                 // per unit excitation, maximised on the modal FRF
   const coupling::CoupledStructure* reference_structure = nullptr;  // valid during the run
   double wall_seconds = 0.0;
 };

@@ -54,7 +54,11 @@ constexpr CaseFigure kCaseFigures[] = {
     {"resonance_frequency_Hz", &CaseSummary::resonance_frequency, [](const CaseResult& r) { return r.peak.frequency; }},
     {"peak_displacement_m", &CaseSummary::peak_displacement, [](const CaseResult& r) { return r.peak.amplitude; }},
     {"empty_peak_displacement_m", &CaseSummary::reference_peak, [](const CaseResult& r) { return r.reference_peak; }},
+    {"exact_empty_peak_displacement_m", &CaseSummary::exact_reference_peak,
+     [](const CaseResult& r) { return r.exact_reference_peak; }},
     {"peak_reduction_dB", &CaseSummary::reduction_db, [](const CaseResult& r) { return r.reduction_db; }},
+    {"peak_reduction_vs_exact_empty_dB", &CaseSummary::reduction_exact_db,
+     [](const CaseResult& r) { return r.reduction_exact_db; }},
     {"peak_reduction_percent", &CaseSummary::reduction_percent, [](const CaseResult& r) { return r.reduction_percent; }},
     {"equivalent_damping_ratio_1", &CaseSummary::damping_ratio, [](const CaseResult& r) { return r.peak.damping_ratio; }},
     {"dissipated_power_at_resonance_W", &CaseSummary::power_at_resonance, power_at_resonance},
@@ -198,7 +202,9 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
     j.value("resonance_at_sweep_end", !cr.peak.interior);
     j.value("peak_displacement_m", cr.peak.amplitude);
     j.value("empty_peak_displacement_m", cr.reference_peak);
+    j.value("exact_empty_peak_displacement_m", cr.exact_reference_peak);
     j.value("peak_reduction_db", cr.reduction_db);
+    j.value("peak_reduction_vs_exact_empty_db", cr.reduction_exact_db);
     j.value("peak_reduction_percent", cr.reduction_percent);
     j.value("equivalent_damping_ratio", cr.peak.damping_ratio);
     j.value("half_power_resolved", cr.peak.resolved);
@@ -247,7 +253,9 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
         {"resonance_frequency_hz", &cs.resonance_frequency},
         {"peak_displacement_m", &cs.peak_displacement},
         {"empty_peak_displacement_m", &cs.reference_peak},
+        {"exact_empty_peak_displacement_m", &cs.exact_reference_peak},
         {"peak_reduction_db", &cs.reduction_db},
+        {"peak_reduction_vs_exact_empty_db", &cs.reduction_exact_db},
         {"peak_reduction_percent", &cs.reduction_percent},
         {"equivalent_damping_ratio", &cs.damping_ratio},
         {"particle_dissipated_power_at_resonance_w", &cs.power_at_resonance}};
