@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 
 namespace pdamp::coupling {
@@ -26,6 +27,27 @@ CoupledSystem::CoupledSystem(const CoupledStructure& structure, std::vector<dem:
   external_load_.setZero(n);
 }
 
+void CoupledSystem::add_reference_dashpot(const ReferenceDashpot& d) {
+  if (d.cavity >= structure_.cavities.size() || !(d.coefficient >= 0.0))
+    throw std::invalid_argument("reference dashpot: cavity index out of range or negative coefficient");
+  dashpots_.push_back(d);
+  dashpot_force_.push_back({});
+}
+
+Vec3 CoupledSystem::cavity_force(std::size_t c) const {
+  Vec3 f = c < beds_.size() ? beds_[c].wall_load().force : Vec3{};
+  for (std::size_t i = 0; i < dashpots_.size(); ++i)
+    if (dashpots_[i].cavity == c) f += dashpot_force_[i];
+  return f;
+}
+
+void CoupledSystem::update_dashpots(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) {
+  for (std::size_t i = 0; i < dashpots_.size(); ++i) {
+    const Vec3 v = pose_at(dashpots_[i].cavity, q, qdot, t).velocity;
+    dashpot_force_[i] = v * (-dashpots_[i].coefficient);
+  }
+}
+
 bool CoupledSystem::has_particles() const {
   for (const auto& b : beds_)
     if (b.particles().size() > 0) return true;
@@ -42,6 +64,7 @@ void CoupledSystem::set_drive(double frequency, double amplitude, double dt, int
   flow_ = fem::ModalIntegrator(structure_.modes, dt);
   // Continuation: the particles keep their state; the beds adopt the new step.
   for (std::size_t c = 0; c < beds_.size(); ++c) beds_[c].prepare(cavity_pose(c), dem_dt());
+  update_dashpots(time_, q_, qdot_);
   update_particle_load();
   update_acceleration();
 }
@@ -61,6 +84,7 @@ void CoupledSystem::start_from_linear_steady_state() {
     }
     beds_[c].prepare(after, dem_dt());
   }
+  update_dashpots(time_, q_, qdot_);
   update_particle_load();
   update_acceleration();
 }
@@ -98,6 +122,12 @@ void CoupledSystem::update_particle_load() {
     f << l.force.x, l.force.y, l.force.z, l.moment.x, l.moment.y, l.moment.z;
     particle_load_.noalias() += structure_.cavities[c].rows.transpose() * f;
   }
+  for (std::size_t i = 0; i < dashpots_.size(); ++i) {
+    Eigen::Matrix<double, 6, 1> f;
+    const Vec3& d = dashpot_force_[i];
+    f << d.x, d.y, d.z, 0.0, 0.0, 0.0;
+    particle_load_.noalias() += structure_.cavities[dashpots_[i].cavity].rows.transpose() * f;
+  }
 }
 
 void CoupledSystem::update_acceleration() {
@@ -133,7 +163,7 @@ void CoupledSystem::step() {
   ledger_.input_work += work;
   ledger_.damping += work - (structure_energy() - e0);
 
-  if (has_particles()) {                                              // 3.-4. walls move, DEM steps
+  if (has_contents()) {                                               // 3.-4. walls move, DEM steps
     load_sum_.setZero();
     const double t0 = time_;
     for (int j = 1; j <= substeps_; ++j) {
@@ -148,6 +178,9 @@ void CoupledSystem::step() {
           ledger_.base_work += dot(-beds_[c].wall_load().force, structure_.excitation_direction) *
                                (-amplitude_ / omega_drive_ * std::cos(omega_drive_ * t)) * dem_dt();
       }
+      update_dashpots(t, q_sub_, qdot_sub_);
+      for (std::size_t i = 0; i < dashpots_.size(); ++i)
+        ledger_.dashpot -= dot(dashpot_force_[i], pose_at(dashpots_[i].cavity, q_sub_, qdot_sub_, t).velocity) * dem_dt();
       update_particle_load();                                         // 5. particles' load
       load_sum_ += particle_load_;
     }

@@ -23,6 +23,10 @@
 // Energy bookkeeping (exact per step, J): input work Q_ext . (q_{n+1} - q_n) of the flow;
 // structural damping = input work of the flow minus its change of 1/2 |q'|^2 + 1/2 w^2 q^2;
 // exchange work with the particles = the kicks' change of 1/2 |q'|^2.
+// Reference dashpots (a linear damper of known coefficient c at a cavity, the test double and
+// yardstick of a particle damper): the force F = -c v_c on the cavity's centre, with v_c the
+// cavity's (absolute) velocity at the pose the beds see in step 4, joins the particles' load of
+// step 5; it dissipates c |v_c|^2 dt per step (StructureLedger::dashpot).
 #include <Eigen/Core>
 
 #include <vector>
@@ -40,6 +44,13 @@ struct StructureLedger {
                                  // the relative structure does not see)
   double damping = 0.0;          // dissipated by structural damping
   double exchange_work = 0.0;    // received from the particles (negative when they take energy)
+  double dashpot = 0.0;          // dissipated by reference dashpots
+};
+
+// A linear viscous damper on the centre of cavity `cavity`, translations only, N s/m.
+struct ReferenceDashpot {
+  std::size_t cavity = 0;
+  double coefficient = 0.0;
 };
 
 class CoupledSystem {
@@ -56,6 +67,13 @@ class CoupledSystem {
   void start_from_linear_steady_state();
 
   void step();
+
+  // Adds a reference dashpot (before set_drive). Throws std::invalid_argument for a cavity index
+  // out of range or a negative coefficient.
+  void add_reference_dashpot(const ReferenceDashpot& d);
+  // The translational force on the structure at cavity c's centre (particles' wall load plus
+  // any dashpot at that cavity), N, as of the last step.
+  Vec3 cavity_force(std::size_t c) const;
 
   double time() const { return time_; }
   double dt() const { return dt_; }
@@ -83,6 +101,8 @@ class CoupledSystem {
   // Pose of cavity c for modal state (q, q') at time t (base motion added for a base excitation).
   dem::RigidPose pose_at(std::size_t c, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, double t) const;
   void update_particle_load();
+  void update_dashpots(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot);
+  bool has_contents() const { return has_particles() || !dashpots_.empty(); }
   void update_acceleration();
 
   const CoupledStructure& structure_;
@@ -94,6 +114,8 @@ class CoupledSystem {
   Eigen::VectorXd q_, qdot_, qddot_, particle_load_, q_start_, qdot_start_, q_sub_, qdot_sub_, load_sum_,
       external_load_;
   StructureLedger ledger_;
+  std::vector<ReferenceDashpot> dashpots_;
+  std::vector<Vec3> dashpot_force_;  // per dashpot, N
 };
 
 }  // namespace pdamp::coupling

@@ -14,6 +14,23 @@
 // Energy over the last block: input work, structural damping, particle dissipation (split by
 // mechanism and by pair kind), the exchange with the particles and the balance residual
 //   (W_in - dE_structure - D_structure - dE_particles - D_particles) / (D_structure + D_particles).
+// Uncertainty: every block measured after the warm-up gives one value of each response's
+// first-harmonic displacement amplitude; their sample standard deviation s over the n blocks is
+// the point's block-to-block spread, the standard uncertainty of the reported (last-block) value
+// (one block's scatter, not s / sqrt(n): the value reported is one block's). `settle_change` is
+// |a_last - a_previous| / a_last, to be read against the tolerance.
+// Damping figures over the last block (docs/theory/coupling.md, "Damping figures"):
+//   loss factor        eta = D / (2 pi U) per cycle, D the energy dissipated per cycle (structure
+//                      and dampers; eta_d: the dampers alone), U the peak stored (strain) energy
+//                      of the structure, max over the block of 1/2 sum_k omega_k^2 q_k^2
+//   equivalent viscous damping ratio of the dampers, from the power balance on the mode k nearest
+//                      the drive: a modal dashpot 2 zeta omega_k q_k' would dissipate the mean
+//                      power P_d = zeta omega_k omega^2 |q_k|^2, so zeta_d = P_d / (omega_k omega^2 |q_k|^2)
+//   effective (added) mass and damping of damper 0 at its cavity: with F and X the first-harmonic
+//                      complex amplitudes of the force on the structure at the cavity and of the
+//                      cavity's displacement, both along the excitation direction,
+//                      Z = F / X,  m_eff = Re Z / omega^2,  c_eff = -Im Z / omega
+//                      (a rigid mass m gives F = m omega^2 X; a dashpot c gives F = -i omega c X).
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -42,9 +59,20 @@ struct PointEnergy {
   double structural_damping = 0.0;  // J
   dem::Dissipation particle_particle, particle_wall;  // J
   double exchange_work = 0.0;       // J received by the structure from the particles
+  double dashpot = 0.0;             // J dissipated by reference dashpots
   double balance_residual = 0.0;    // relative, see above
   double block_time = 0.0;          // s
   double particle_dissipation() const { return particle_particle.total() + particle_wall.total(); }
+  double damper_dissipation() const { return particle_dissipation() + dashpot; }
+};
+
+struct DampingFigures {
+  double loss_factor = 0.0;             // eta, structure and dampers
+  double damper_loss_factor = 0.0;      // eta_d, the dampers (particles, reference dashpots)
+  double equivalent_viscous_ratio = 0.0;  // zeta_d on the mode nearest the drive
+  int mode = -1;                        // that mode (0-based)
+  double effective_mass = 0.0;          // kg, damper 0 at its cavity
+  double effective_damping = 0.0;       // N s/m
 };
 
 struct FrequencyPointResult {
@@ -57,6 +85,10 @@ struct FrequencyPointResult {
   double dt = 0.0;
   std::uint64_t steps = 0;
   PointEnergy energy;
+  int blocks = 0;                          // measured after the warm-up
+  std::vector<double> displacement_spread; // per response point: block-to-block sd of |X|, m (NaN for one block)
+  double settle_change = 0.0;              // relative change of |X| (first response) between the last two blocks
+  DampingFigures damping;
 };
 
 // Runs the system at `frequency` until steady (see above). `start_linear`: start from the linear

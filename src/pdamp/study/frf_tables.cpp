@@ -80,7 +80,8 @@ std::string frf_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
     cols.push_back(s);
   cols.push_back(fmt::format("frf_displacement_m_{}", load_unit(base)));
   cols.push_back(fmt::format("frf_acceleration_m_per_s2_{}", load_unit(base)));
-  for (const char* s : {"settled", "linear", "cycles_1", "dt_s"}) cols.push_back(s);
+  for (const char* s : {"settled", "linear", "cycles_1", "dt_s", "blocks", "displacement_spread_m", "settle_change"})
+    cols.push_back(s);
   Table t(cols);
   for (const auto& cr : r.cases)
     for (const auto& p : cr.points)
@@ -98,6 +99,9 @@ std::string frf_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
         row.push_back(p.linear ? "1" : "0");
         row.push_back(Table::number(p.cycles));
         row.push_back(Table::number(p.dt));
+        row.push_back(fmt::format("{}", p.blocks));
+        row.push_back(Table::number(q < p.displacement_spread.size() ? p.displacement_spread[q] : 0.0));
+        row.push_back(Table::number(p.settle_change));
         t.add_row(std::move(row));
       }
   return t.csv();
@@ -144,7 +148,9 @@ std::string energy_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
   for (const char* s : {"frequency_Hz", "block_time_s", "input_power_W", "structural_damping_power_W",
                         "particle_power_W", "normal_damping_W", "tangential_damping_W", "friction_slip_W",
                         "rolling_W", "particle_particle_W", "particle_wall_W", "exchange_power_W",
-                        "balance_residual_1"})
+                        "balance_residual_1", "dashpot_power_W", "loss_factor", "damper_loss_factor",
+                        "equivalent_viscous_damping_ratio", "damping_mode", "effective_mass_kg",
+                        "effective_damping_N_s_per_m"})
     cols.push_back(s);
   Table t(cols);
   for (const auto& cr : r.cases)
@@ -157,7 +163,9 @@ std::string energy_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
       for (double v : {e.block_time, e.input_work * inv, e.structural_damping * inv, e.particle_dissipation() * inv,
                        m.normal_damping * inv, m.tangential_damping * inv, m.friction_slip * inv, m.rolling * inv,
                        e.particle_particle.total() * inv, e.particle_wall.total() * inv, e.exchange_work * inv,
-                       e.balance_residual})
+                       e.balance_residual, e.dashpot * inv, p.damping.loss_factor, p.damping.damper_loss_factor,
+                       p.damping.equivalent_viscous_ratio, static_cast<double>(p.damping.mode + 1),
+                       p.damping.effective_mass, p.damping.effective_damping})
         row.push_back(Table::number(v));
       t.add_row(std::move(row));
     }
