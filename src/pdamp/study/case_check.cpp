@@ -12,6 +12,7 @@
 #include "pdamp/study/frequency_point.hpp"
 #include "pdamp/study/isolated_damper.hpp"
 #include "pdamp/study/study_cases.hpp"
+#include "pdamp/study/sweep_warnings.hpp"
 
 namespace pdamp::study {
 
@@ -49,6 +50,9 @@ std::string check_coupled(const config::CaseConfig& c) {
   s += fmt::format("structure: {} nodes, {} modes kept:", st.model.num_nodes(), st.num_modes());
   for (int k = 0; k < st.num_modes(); ++k) s += fmt::format(" {:.5g}", st.modes.omega[k] / (2 * 3.14159265358979323846));
   s += " Hz\n";
+  double max_amplitude = 0.0;
+  for (const auto& sc : cases) max_amplitude = std::max(max_amplitude, std::abs(sc.amplitude));
+  for (const auto& w : sweep_warnings(c, st, max_amplitude)) s += w + "\n";
   const std::size_t seeds = fill_seeds(c.run).size();
   s += fmt::format("{} case(s) x {} fill seed(s) ({}) = {} runs, x {} frequencies ({}), {} response point(s)\n",
                    cases.size(), seeds, seed_list(c.run), cases.size() * seeds, c.sweep.frequencies.size(),
