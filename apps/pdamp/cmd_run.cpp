@@ -30,6 +30,7 @@ int run_frequency_response(const config::CaseConfig& c, const RunArgs& a) {
   const auto r = study::run_frf_study(c, o);
   if (a.quiet) return 0;
   for (const auto& n : r.notes) fmt::print("{}\n", n);
+  if (!r.recording_note.empty()) fmt::print("{}\n", r.recording_note);
   // The settled beds, one line each (order and packing: a poured bed is random, a lattice one not).
   for (const auto& cr : r.cases)
     for (std::size_t k = 0; k < cr.fills.size(); ++k) {

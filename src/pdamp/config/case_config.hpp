@@ -207,6 +207,11 @@ struct OutputConfig {
   std::int64_t history_every = 10;
   std::int64_t vtk_every = 0;  // 0 = no ParaView output
   bool plot = true;
+  // Coupled runs: which point records (run index, frequency in Hz; 0 = nearest the empty
+  // structure's resonance) and over how many of its last cycles (0 = all).
+  std::int64_t record_run = 0;
+  double record_frequency = 0.0;
+  double record_cycles = 0.0;
 };
 
 // [excitation]: what drives a finite-element structure.

@@ -122,11 +122,12 @@ void read_coupled(const Section& root, CaseConfig& c) {
         w.fail(k, "belongs to a finite-element structure; a prescribed structure sweeps structure.motion (its "
                   "[sweep] holds only min_cycles, block_cycles, max_cycles and tolerance)");
     read_steady_rule(w, c.sweep);
+    const Section out = root.table("output");
+    for (const char* k : {"record_run", "record_frequency", "record_cycles"})
+      if (out.has(k)) out.fail(k, "chooses the recorded point of a finite-element structure; a prescribed structure "
+                                  "records every point");
     return;
   }
-  const Section out = root.table("output");
-  for (const char* k : {"time_history", "history_every", "vtk_every"})
-    if (out.has(k)) out.fail(k, "is written by prescribed-motion (isolated-damper) runs only");
   if (!root.has("excitation")) root.fail("excitation", "a finite-element structure needs an [excitation] table");
   const Section e = root.table("excitation");
   auto& ex = c.excitation;

@@ -45,11 +45,21 @@ constexpr KeySpec kRunKeys[] = {
 constexpr KeySpec kOutputKeys[] = {
     {.path = "output", .type = ValueType::Table, .default_toml = "-", .doc = "What is written besides the tables."},
     {.path = "output.time_history", .type = ValueType::Boolean, .default_toml = "false",
-     .doc = "Write time histories of the cavity motion, wall force and energies (history_<point>.csv)."},
+     .doc = "Write time histories: prescribed runs the cavity motion, wall force and energies of every point "
+            "(history_<point>.csv); finite-element runs the response, wall forces and energy ledger of the "
+            "recorded point (history.csv, see record_run, record_frequency)."},
     {.path = "output.history_every", .type = ValueType::Integer, .unit = "1", .default_toml = "10", .min = 1,
      .max = 1.0e9, .doc = "Write every n-th step to the time histories."},
     {.path = "output.vtk_every", .type = ValueType::Integer, .unit = "1", .default_toml = "0", .min = 0,
-     .max = 1.0e12, .doc = "Write ParaView files (VTP particles, walls, PVD) every n steps; 0 = none."},
+     .max = 1.0e12, .doc = "Write ParaView files every n steps (VTP particles and walls, and for finite-element runs "
+                           "the deformed structure as VTU, of the recorded point; a PVD with the times); 0 = none."},
+    {.path = "output.record_run", .type = ValueType::Integer, .unit = "1", .default_toml = "0", .min = 0,
+     .max = 1.0e9, .doc = "Finite-element runs: the run (row of runs.csv, 0-based) whose point is recorded."},
+    {.path = "output.record_frequency", .type = ValueType::Real, .unit = "Hz", .default_toml = "0.0", .min = 0,
+     .max = 1.0e9, .doc = "Finite-element runs: the recorded point is the sweep frequency nearest this; 0 = the one "
+                          "nearest the empty structure's resonance."},
+    {.path = "output.record_cycles", .type = ValueType::Real, .unit = "1", .default_toml = "0.0", .min = 0,
+     .max = 1.0e9, .doc = "Finite-element runs: record only the point's last this many cycles; 0 = the whole point."},
     {.path = "output.plot", .type = ValueType::Boolean, .default_toml = "true",
      .doc = "Draw PNG plots of the results (needs python3 with matplotlib)."},
 };
@@ -95,6 +105,9 @@ OutputConfig read_output(const Section& root) {
   out.history_every = o.integer("history_every");
   out.vtk_every = o.integer("vtk_every");
   out.plot = o.boolean("plot");
+  out.record_run = o.integer("record_run");
+  out.record_frequency = o.real("record_frequency");
+  out.record_cycles = o.real("record_cycles");
   return out;
 }
 

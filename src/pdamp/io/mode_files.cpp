@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "pdamp/io/atomic_file.hpp"
+#include "pdamp/io/mesh_vtu.hpp"
 
 namespace pdamp::io {
 
@@ -15,13 +16,11 @@ double unit_scale(const fem::ModalModel& modes, int k) {
   return big > 0 ? 1.0 / big : 1.0;
 }
 
-void append_vector(std::string& out, const char* name, const fem::ModalModel& modes, int k, int offset) {
+PointVectors mode_vectors(const char* name, const fem::ModalModel& modes, int k, int offset) {
   const double s = unit_scale(modes, k);
-  out += fmt::format("        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"3\" format=\"ascii\">\n", name);
-  for (int n = 0; n < modes.num_nodes(); ++n)
-    out += fmt::format("          {:.9g} {:.9g} {:.9g}\n", s * modes.shapes(6 * n + offset, k),
-                       s * modes.shapes(6 * n + offset + 1, k), s * modes.shapes(6 * n + offset + 2, k));
-  out += "        </DataArray>\n";
+  PointVectors v{name, {}};
+  for (int n = 0; n < modes.num_nodes(); ++n) v.values.push_back(s * modes.shapes.block<3, 1>(6 * n + offset, k));
+  return v;
 }
 
 }  // namespace
@@ -45,33 +44,14 @@ std::string modes_csv(const fem::ModalModel& modes, const std::vector<std::strin
 }
 
 std::string modes_vtu(const fem::Model& model, const fem::ModalModel& modes, int mode) {
-  std::vector<std::pair<std::vector<int>, int>> cells;  // nodes, VTK type
-  for (const auto& e : model.shells) cells.push_back({{e.nodes.begin(), e.nodes.end()}, 9});
-  for (const auto& e : model.beams) cells.push_back({{e.nodes[0], e.nodes[1]}, 3});
-  if (cells.empty())
-    for (int n = 0; n < model.num_nodes(); ++n) cells.push_back({{n}, 1});
-  std::string out = "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-                    "  <UnstructuredGrid>\n";
-  out += fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", model.num_nodes(), cells.size());
-  out += "      <PointData>\n";
+  std::vector<PointVectors> data;
   if (mode < 0) {
-    for (int k = 0; k < modes.num_modes(); ++k) append_vector(out, fmt::format("mode_{:02d}", k + 1).c_str(), modes, k, 0);
+    for (int k = 0; k < modes.num_modes(); ++k) data.push_back(mode_vectors(fmt::format("mode_{:02d}", k + 1).c_str(), modes, k, 0));
   } else {
-    append_vector(out, "displacement", modes, mode, 0);
-    append_vector(out, "rotation", modes, mode, 3);
+    data.push_back(mode_vectors("displacement", modes, mode, 0));
+    data.push_back(mode_vectors("rotation", modes, mode, 3));
   }
-  out += "      </PointData>\n      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const auto& x : model.nodes) out += fmt::format("          {:.9g} {:.9g} {:.9g}\n", x.x(), x.y(), x.z());
-  out += "        </DataArray>\n      </Points>\n      <Cells>\n"
-         "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (const auto& c : cells) out += fmt::format("          {}\n", fmt::join(c.first, " "));
-  out += "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  std::size_t off = 0;
-  for (const auto& c : cells) out += fmt::format("          {}\n", off += c.first.size());
-  out += "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (const auto& c : cells) out += fmt::format("          {}\n", c.second);
-  out += "        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
-  return out;
+  return mesh_vtu(model, data);
 }
 
 std::string modes_pvd(const fem::ModalModel& modes) {

@@ -7,6 +7,7 @@
 
 #include "pdamp/fem/modal_receptance.hpp"
 #include "pdamp/study/harmonic.hpp"
+#include "pdamp/study/point_recording.hpp"
 
 namespace pdamp::study {
 
@@ -123,7 +124,8 @@ std::uint64_t expected_point_steps(double frequency, double dem_dt, const Steady
 
 FrequencyPointResult run_frequency_point(coupling::CoupledSystem& system, double frequency, double amplitude,
                                          double dem_dt, const SteadyStateRule& rule, bool start_linear,
-                                         const std::function<void(std::uint64_t)>& on_steps, int substeps) {
+                                         const std::function<void(std::uint64_t)>& on_steps, int substeps,
+                                         PointRecorder* recorder) {
   FrequencyPointResult r;
   r.frequency = frequency;
   r.amplitude = amplitude;
@@ -140,7 +142,10 @@ FrequencyPointResult run_frequency_point(coupling::CoupledSystem& system, double
 
   std::uint64_t k = 0, reported = 0;
   auto advance = [&](std::uint64_t n) {
-    for (std::uint64_t i = 0; i < n; ++i) system.step();
+    for (std::uint64_t i = 0; i < n; ++i) {
+      system.step();
+      if (recorder != nullptr) recorder->observe(system, k + i + 1);
+    }
     k += n;
     if (on_steps) {
       on_steps((k - reported) * m);
@@ -162,6 +167,7 @@ FrequencyPointResult run_frequency_point(coupling::CoupledSystem& system, double
     for (std::uint64_t c = 0; c < block_cycles; ++c) {
       for (std::uint64_t i = 0; i < spc; ++i) {
         system.step();
+        if (recorder != nullptr) recorder->observe(system, k + c * spc + i + 1);
         const double t = system.time();
         for (std::size_t q = 0; q < nr; ++q) {
           disp[q].add(t, system.response_displacement(q));

@@ -42,6 +42,8 @@
 
 namespace pdamp::study {
 
+class PointRecorder;  // point_recording.hpp
+
 struct HarmonicValue {
   double amplitude = 0.0;
   double phase = 0.0;  // rad, relative to sin(w t)
@@ -99,7 +101,7 @@ struct FrequencyPointResult {
 FrequencyPointResult run_frequency_point(coupling::CoupledSystem& system, double frequency, double amplitude,
                                          double dem_dt, const SteadyStateRule& rule, bool start_linear,
                                          const std::function<void(std::uint64_t)>& on_steps = {},
-                                         int substeps = 1);
+                                         int substeps = 1, PointRecorder* recorder = nullptr);
 
 // The same point from the linear response of the structure alone (no particles).
 FrequencyPointResult linear_frequency_point(const coupling::CoupledStructure& s, double frequency, double amplitude);

@@ -9,13 +9,16 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
+#include "pdamp/core/error.hpp"
 #include "pdamp/core/parallel.hpp"
 #include "pdamp/core/progress.hpp"
 #include "pdamp/coupling/coupled_system.hpp"
 #include "pdamp/dem/bed_setup.hpp"
 #include "pdamp/io/atomic_file.hpp"
+#include "pdamp/io/coupled_recording.hpp"
 #include "pdamp/io/frf_plots.hpp"
 #include "pdamp/io/run_manifest.hpp"
 #include "pdamp/io/table.hpp"
@@ -179,11 +182,35 @@ FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions&
     io::write_file_atomic(c.run.output + "/frf.csv", frf_csv(partial, c));
     io::write_file_atomic(c.run.output + "/energy.csv", energy_csv(partial, c));
   };
+  // The recorded point (output.time_history, output.vtk_every): one run, one frequency.
+  const RecordingRequest request{c.output.time_history, static_cast<std::uint64_t>(c.output.history_every),
+                                 static_cast<std::uint64_t>(c.output.vtk_every), c.output.record_cycles};
+  const auto record_run = static_cast<std::size_t>(c.output.record_run);
+  std::size_t record_point = 0;
+  if (request.any()) {
+    if (record_run >= cases.size())
+      throw InputError(fmt::format("{}: output.record_run = {}: the study has {} run(s), allowed 0 .. {}", c.source_file,
+                                   record_run, cases.size(), cases.size() - 1));
+    const double target = c.output.record_frequency > 0 ? c.output.record_frequency : r.baseline_peak.frequency;
+    for (std::size_t i = 1; i < nf; ++i)
+      if (std::abs(c.sweep.frequencies[i] - target) < std::abs(c.sweep.frequencies[record_point] - target))
+        record_point = i;
+    r.recording_note = prepared[record_run].empty
+                           ? fmt::format("output: run {} holds no particles (a linear point): nothing to record; "
+                                         "choose another with output.record_run", record_run)
+                           : fmt::format("output: recording run {} at {:.6g} Hz", record_run,
+                                         c.sweep.frequencies[record_point]);
+  }
   auto run_point = [&](std::size_t k, std::size_t i, coupling::CoupledSystem* system, bool start_linear) {
     const double f = c.sweep.frequencies[i];
     if (prepared[k].empty) {
       record(k, i, linear_frequency_point(*prepared[k].structure, f, cases[k].amplitude));
       return;
+    }
+    std::optional<PointRecorder> recorder;
+    if (request.any() && k == record_run && i == record_point) {
+      const auto spc = static_cast<std::uint64_t>(std::ceil(1.0 / (f * r.cases[k].time_step.dt * c.run.dem_substeps) - 1e-9));
+      recorder.emplace(request, f, spc);
     }
     // A point that needs more blocks than expected extends the total as it goes (honest ETA).
     const std::uint64_t budget = expected_point_steps(f, r.cases[k].time_step.dt, rule);
@@ -194,7 +221,14 @@ FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions&
                                        used += n;
                                        progress.advance(n);
                                      },
-                                     c.run.dem_substeps));
+                                     c.run.dem_substeps, recorder ? &*recorder : nullptr));
+    if (recorder) {
+      PointRecording rec = recorder->take();
+      rec.run = k;
+      for (const auto& q : c.responses) rec.response_names.push_back(q.name);
+      std::lock_guard lock(mutex);
+      r.recording = std::move(rec);
+    }
   };
   if (continuation) {
     parallel_for(cases.size(), jobs, [&](std::size_t k) {
@@ -235,6 +269,7 @@ FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions&
     }
   io::write_file_atomic(c.run.output + "/manifest.json",
                         io::run_manifest(c, r.wall_seconds, steps, particle_steps, jobs));
+  if (!r.recording.empty()) io::write_recording(c.run.output, r.recording);
   if (options.plot && c.output.plot) io::plot_frf(c.run.output, r.parameters, options.quiet);
   return r;
 }

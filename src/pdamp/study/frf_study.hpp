@@ -21,6 +21,7 @@
 #include "pdamp/dem/filling.hpp"
 #include "pdamp/dem/time_step.hpp"
 #include "pdamp/study/frequency_point.hpp"
+#include "pdamp/study/point_recording.hpp"
 #include "pdamp/study/frf_metrics.hpp"
 #include "pdamp/study/sample_statistics.hpp"
 #include "pdamp/study/study_cases.hpp"
@@ -78,6 +79,8 @@ struct FrfStudyResult {
   std::vector<double> baseline_amplitude;    // empty structure, per unit excitation, first response
   PeakMetrics baseline_peak;                 // per unit excitation, maximised on the modal FRF
   const coupling::CoupledStructure* reference_structure = nullptr;  // valid during the run
+  PointRecording recording;              // output.time_history / vtk_every: the recorded point
+  std::string recording_note;            // what was recorded, or why nothing was
   double wall_seconds = 0.0;
 };
 
