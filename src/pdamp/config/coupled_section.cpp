@@ -123,9 +123,11 @@ void read_coupled(const Section& root, CaseConfig& c) {
                   "[sweep] holds only min_cycles, block_cycles, max_cycles and tolerance)");
     read_steady_rule(w, c.sweep);
     const Section out = root.table("output");
+    // (their defaults are accepted, so that resolved.toml reads back)
     for (const char* k : {"record_run", "record_frequency", "record_cycles"})
-      if (out.has(k)) out.fail(k, "chooses the recorded point of a finite-element structure; a prescribed structure "
-                                  "records every point");
+      if (out.has(k) && out.real(k) != 0.0)
+        out.fail(k, "chooses the recorded point of a finite-element structure; a prescribed structure records "
+                    "every point");
     return;
   }
   if (!root.has("excitation")) root.fail("excitation", "a finite-element structure needs an [excitation] table");
