@@ -62,6 +62,21 @@ Eigen::Matrix4d rotary_mass(double rho_i, double l) {
   return b * (rho_i * l / 6.0);
 }
 
+// The element's rotation; a rod takes any orientation (its stiffness and mass are the same about
+// its axis), so a parallel one is replaced by the global axis least aligned with the rod.
+Eigen::Matrix3d section_rotation(const Vector3& x0, const Vector3& x1, const BeamSection& s) {
+  if (s.rod) {
+    const Vector3 d = (x1 - x0).normalized();
+    const Vector3 o = s.orientation;
+    if (!(o.norm() > 0) || o.cross(d).norm() <= 1e-6 * o.norm()) {
+      Eigen::Index axis = 0;
+      d.cwiseAbs().minCoeff(&axis);
+      return beam_rotation(x0, x1, Vector3::Unit(axis));
+    }
+  }
+  return beam_rotation(x0, x1, s.orientation);
+}
+
 }  // namespace
 
 Eigen::Matrix3d beam_rotation(const Vector3& x0, const Vector3& x1, const Vector3& orientation) {
@@ -82,9 +97,15 @@ Eigen::Matrix3d beam_rotation(const Vector3& x0, const Vector3& x1, const Vector
 }
 
 Matrix12 beam_stiffness(const Vector3& x0, const Vector3& x1, const BeamSection& s, const Material& m) {
-  const Eigen::Matrix3d r = beam_rotation(x0, x1, s.orientation);
+  const Eigen::Matrix3d r = section_rotation(x0, x1, s);
   const double l = (x1 - x0).norm();
   const double e = m.youngs_modulus, g = m.shear_modulus();
+  if (s.rod) {
+    Matrix12 k = Matrix12::Zero();
+    add_pair(k, e * s.area / l, -e * s.area / l, 0);
+    add_pair(k, g * s.torsion / l, -g * s.torsion / l, 3);
+    return to_global(k, r);
+  }
   double phi_y = 0, phi_z = 0;
   if (s.theory == BeamTheory::Timoshenko) {
     phi_y = 12 * e * s.iz / (s.shear_factor_y * g * s.area * l * l);
@@ -99,10 +120,16 @@ Matrix12 beam_stiffness(const Vector3& x0, const Vector3& x1, const BeamSection&
 }
 
 Matrix12 beam_consistent_mass(const Vector3& x0, const Vector3& x1, const BeamSection& s, const Material& m) {
-  const Eigen::Matrix3d r = beam_rotation(x0, x1, s.orientation);
+  const Eigen::Matrix3d r = section_rotation(x0, x1, s);
   const double l = (x1 - x0).norm();
   const double rho = m.density, mass = rho * s.area * l;
   Matrix12 mm = Matrix12::Zero();
+  if (s.rod) {
+    for (int c = 0; c < 3; ++c) add_pair(mm, mass / 3, mass / 6, c);
+    const double polar = rho * s.torsion * l;
+    add_pair(mm, polar / 3, polar / 6, 3);
+    return to_global(mm, r);
+  }
   add_pair(mm, mass / 3, mass / 6, 0);
   const double polar = rho * (s.iy + s.iz) * l;
   add_pair(mm, polar / 3, polar / 6, 3);

@@ -16,6 +16,13 @@
 // nodal rotations, rho I L / 6 [2 1; 1 2] (the rotation DOFs are section rotations there, not
 // slopes; the slope-based form rho I/(30 L) [36 3L ...] would put rotary inertia on the shear
 // deflection and was measured 9 % low on a thick beam's third mode). Lumped: HRZ (mass_lumping.hpp).
+// Rod (BeamSection::rod, Nastran CROD): axial EA/L and torsion GJ/L only, no bending or shear
+// stiffness; consistent mass linear in all three translations, rho A L / 6 [2 1; 1 2] each (the
+// transverse motion of a rod is the linear interpolation of its ends, so no rotational inertia
+// is coupled in), and the polar inertia rho J L / 6 [2 1; 1 2] about the axis (J is the polar
+// moment of a circular section; Nastran's CROD carries no polar inertia, a difference only in
+// the rod's own torsion modes). A rod's orientation does not matter; when it is parallel to the
+// rod, a perpendicular is chosen.
 // Validity: slender straight beams, small displacements, no warping, shear centre = centroid.
 // Reference: J. S. Przemieniecki, Theory of Matrix Structural Analysis (1968), ch. 5 and 11.
 #include <Eigen/Core>

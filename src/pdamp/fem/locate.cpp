@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <limits>
 
 #include "pdamp/core/error.hpp"
@@ -98,7 +99,9 @@ Location locate(const Model& model, const Vector3& p) {
       best.weights = {1 - t, t};
       best.foot = foot;
       best.distance = dist;
-      best.thickness_allowance = 0.5 * std::sqrt(12 * std::max(s.iy, s.iz) / s.area);
+      // Half depth of the equivalent rectangle; a rod (no bending inertia): the radius of its area.
+      best.thickness_allowance = s.rod ? std::sqrt(s.area / std::numbers::pi)
+                                       : 0.5 * std::sqrt(12 * std::max(s.iy, s.iz) / s.area);
     }
   }
   if (best.element < 0) {

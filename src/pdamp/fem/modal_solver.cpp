@@ -88,17 +88,19 @@ Eigenpairs lanczos_solve(const AssembledSystem& s, int count, double sigma, doub
 }  // namespace
 
 Vector3 mass_centre(const Model& model, MassKind kind) {
+  // First moments from the rigid-body vectors about the origin (translations t_d, rotations
+  // rho_d: u = e_d x x): for every mass, offset point masses included, rho_a^T M t_b sums
+  // m e_b . (e_a x x), so  m c_x = rho_z^T M t_y = -rho_y^T M t_z  (and cyclically). Each
+  // coordinate is taken from both pairs, weighted by the masses along the two translations.
   const SparseMatrix m = assemble_full_mass(model, kind);
   const Eigen::MatrixXd r = rigid_body_vectors(model, Vector3::Zero());
+  const Eigen::MatrixXd mr = m * r;
+  const Eigen::MatrixXd rr = r.transpose() * mr;  // 6 x 6 rigid-body mass about the origin
   Vector3 c = Vector3::Zero();
   for (int d = 0; d < 3; ++d) {
-    const Eigen::VectorXd mr = m * r.col(d);
-    double total = 0, moment = 0;
-    for (int n = 0; n < model.num_nodes(); ++n) {
-      total += mr[6 * n + d];
-      moment += mr[6 * n + d] * model.nodes[static_cast<std::size_t>(n)][d];
-    }
-    c[d] = total > 0 ? moment / total : 0.0;
+    const int a = (d + 1) % 3, b = (d + 2) % 3;  // c_d from (rho_b, t_a) and (rho_a, t_b)
+    const double mass = rr(a, a) + rr(b, b);
+    c[d] = mass > 0 ? (rr(3 + b, a) - rr(3 + a, b)) / mass : 0.0;
   }
   return c;
 }

@@ -37,7 +37,8 @@ ModalModel solve_modes(const Model& model, const ModalOptions& options);
 // Same, on an assembled system (the model gives the node count and the mass centre).
 ModalModel solve_modes(const Model& model, const AssembledSystem& system, const ModalOptions& options);
 
-// Mass centre of the model (from the full mass matrix), m.
+// Mass centre of the model (first moments of the full mass matrix, offset point masses
+// included), m.
 Vector3 mass_centre(const Model& model, MassKind kind);
 
 }  // namespace pdamp::fem

@@ -48,8 +48,12 @@ void Model::validate() const {
                                    shell_sections[i].thickness));
   for (std::size_t i = 0; i < beam_sections.size(); ++i) {
     const BeamSection& s = beam_sections[i];
-    if (!(s.area > 0 && s.iy > 0 && s.iz > 0 && s.torsion > 0))
+    if (s.rod) {
+      if (!(s.area > 0 && s.torsion >= 0))
+        throw InputError(fmt::format("model: rod section {} needs A > 0 and J >= 0", i));
+    } else if (!(s.area > 0 && s.iy > 0 && s.iz > 0 && s.torsion > 0)) {
       throw InputError(fmt::format("model: beam section {} needs A, Iy, Iz, J > 0", i));
+    }
   }
   for (std::size_t e = 0; e < shells.size(); ++e) {
     for (int n : shells[e].nodes) check_node(n, "shell element", e);

@@ -42,6 +42,8 @@ enum class BeamTheory { EulerBernoulli, Timoshenko };
 
 // A straight two-node beam, see beam3d.hpp. Local axes: x along the beam (node 0 -> node 1),
 // z = the component of `orientation` normal to x, y = z cross x.
+// A rod (`rod = true`, Nastran CROD/CONROD) carries axial force and torsion only: no bending or
+// transverse shear stiffness, iy and iz unused (may be 0), any orientation.
 struct BeamSection {
   double area = 0.0;        // A, m^2
   double iy = 0.0;          // second moment about local y (bending in the x-z plane), m^4
@@ -51,6 +53,7 @@ struct BeamSection {
   double shear_factor_z = 5.0 / 6.0;  // kappa for shear along local z
   Vector3 orientation{0, 0, 1};       // any vector not parallel to the beam
   BeamTheory theory = BeamTheory::EulerBernoulli;
+  bool rod = false;                   // axial + torsion only
   int material = 0;
 };
 
