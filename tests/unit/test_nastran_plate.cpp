@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -63,6 +64,8 @@ TEST(NastranPlate, QuadsGiveTheBuiltInPlatesModes) {
   // Identical models up to ~1e-16 in the inputs give eigenvalues equal to round-off and the
   // Lanczos tolerance (1e-12): 1e-9 is far inside the 0.5 % a different mesh would be allowed.
   const Eigen::VectorXd a = modes(read.model, 10), b = modes(built, 10);
+  std::printf("quads read from the BDF against the built-in plate, modes 1-10: max relative difference %.2e\n",
+              max_relative(a, b));
   EXPECT_LT(max_relative(a, b), 1e-9) << "read " << a.transpose() / (2 * std::numbers::pi) << " Hz, built " << b.transpose() / (2 * std::numbers::pi);
   // The report: cards read and not read, units.
   EXPECT_EQ(read.report.card_counts.at("CQUAD4"), 120);
@@ -91,6 +94,7 @@ TEST(NastranPlate, SiAndMmTonneSecondGiveTheSameModes) {
   const ImportedMesh mm = mesh::read_nastran_file(kData + "plate_200x60x3_quads.bdf", UnitSystem::MmTonneSecond);
   EXPECT_EQ(si.report.units, UnitSystem::SI);
   const Eigen::VectorXd a = modes(si.model, 10), b = modes(mm.model, 10);
+  std::printf("the plate in SI against mm-t-s, modes 1-10: max relative difference %.2e\n", max_relative(a, b));
   EXPECT_LT(max_relative(a, b), 1e-9);
   // Read in the wrong unit system, the mm deck is a 200 m plate of 7.85e-9 kg/m^3. mm-t-s is a
   // consistent system with seconds, so its frequencies are the same; its mass (and size) are not:

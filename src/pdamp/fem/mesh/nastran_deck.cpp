@@ -293,7 +293,9 @@ void DeckReader::control(std::string_view text, int file) {
     }
     if (line.rfind("PARAM", 0) == 0 && line.find("WTMASS") != std::string::npos) {
       Card card;
-      CardSplitter split(raw, name, number);
+      std::string_view statement = raw;
+      while (!statement.empty() && (statement[0] == ' ' || statement[0] == '\t')) statement.remove_prefix(1);
+      CardSplitter split(statement, name, number);
       if (split.next(card)) check_wtmass(CardView(card, name, file));
       continue;
     }

@@ -100,6 +100,8 @@ void Builder::nodes() {
       at(g.at, cp, "CP").fail(fmt::format("coordinate system {} is not defined (allowed: 0 or a CORD2R/CORD2C/CORD2S id)", cp.id));
     }
     m_.nodes[i] = cs_.to_basic(cp.id, g.x);
+    if (!m_.nodes[i].allFinite())
+      fail_field(d_.file(g.at), g.at.line, "GRID", 2, "X1", "the position in SI units overflows a double");
     m_.node_labels[i] = g.id;
     grid_.emplace(g.id, static_cast<int>(i));
     const Ref cd = g.cd_blank && gs.present ? Ref{gs.cd.id, g.cd.k, g.cd.line} : g.cd;
@@ -195,7 +197,10 @@ int Builder::material(const Origin& o, const Ref& mid, std::string_view field) {
                fmt::format("{}: material {} carries no mass but the {} at {}:{} uses it (allowed: a density > 0)",
                            r.rho_blank ? "blank" : "0", r.mid, o.card, d_.file(o), o.line));
   if (r.damping) damping_cards_.insert("MAT1");
-  const int index = m_.add_material({r.e * s_.stress(), r.nu, r.rho * s_.density()});
+  const Material mat{r.e * s_.stress(), r.nu, r.rho * s_.density()};
+  if (!std::isfinite(mat.youngs_modulus) || !std::isfinite(mat.density))
+    fail_card(d_.file(r.at), r.at.line, "MAT1", fmt::format("material {}: E or RHO in SI units overflows a double", r.mid));
+  const int index = m_.add_material(mat);
   material_index_.emplace(mid.id, index);
   return index;
 }
@@ -447,6 +452,8 @@ void Builder::springs() {
     const bool rot = dof[0] >= 0 ? rotation[0] : rotation[1];
     const double scale = rot ? s_.force * s_.length : s_.force / s_.length;
     if (dof[0] < 0) std::swap(dof[0], dof[1]);
+    if (!std::isfinite(k * scale))
+      fail_card(d_.file(e.at), e.at.line, e.at.card, fmt::format("element {}: the stiffness in SI units overflows a double", e.eid));
     m_.dof_springs.push_back({dof[0], dof[1], k * scale});
   }
 }
@@ -475,6 +482,8 @@ void Builder::masses() {
     Eigen::Matrix3d j;
     j << in[0], -in[1], -in[3], -in[1], in[2], -in[4], -in[3], -in[4], in[5];
     j = r.transpose() * j * r * (s_.mass * s_.length * s_.length);
+    if (!std::isfinite(c.m * s_.mass) || !j.allFinite() || !offset.allFinite())
+      fail_card(d_.file(c.at), c.at.line, "CONM2", fmt::format("element {}: the mass, offset or inertia in SI units overflows a double", c.eid));
     PointMass pm;
     pm.nodes = {n};
     pm.position = xn + offset;
