@@ -134,6 +134,12 @@ struct CavityConfig {
   Vec3 center{0, 0, 0};         // m, at rest
   Vec3 axis{0, 0, 1};           // direction of the local z axis (cylinder axis)
   double roll = 0.0;            // rotation about `axis`, rad
+  // How it is fixed to a finite-element structure: on its surface, or bored into its material
+  // (Auto: bored when the centre lies in the material, else on the surface).
+  enum class Mount { Auto, Surface, Bored } mount = Mount::Auto;
+  double mount_tolerance = 1.0e-4;  // m, allowed gap / overlap / overhang of a surface mount
+  double wall_thickness = 5.0e-4;   // m, least material around a bore
+  bool remove_stiffness = false;    // a bore also scales the cut elements' modulus
   std::string origin;           // "file:line: damper[i].cavity.center", for later messages
 };
 

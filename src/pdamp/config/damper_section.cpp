@@ -25,6 +25,28 @@ constexpr KeySpec kDamperKeys[] = {
      .doc = "Direction of the cavity's local z axis (the cylinder axis), normalised; any orientation."},
     {.path = "damper.cavity.roll", .type = ValueType::Real, .unit = "rad", .default_toml = "0.0", .min = -7.0,
      .max = 7.0, .doc = "Rotation of the cavity about its axis."},
+    {.path = "damper.cavity.mount", .type = ValueType::String, .default_toml = "\"auto\"",
+     .choices = "auto|surface|bored",
+     .doc = "How the cavity is fixed to a finite-element structure. `surface`: a housing on the outside; its "
+            "footprint (its projection on the structure along the local normal) must lie over the structure and "
+            "its face nearest the structure must touch the outer surface without entering the material (for a flat "
+            "box on a plate: centre half the box height plus half the thickness from the mid-surface, within "
+            "`mount_tolerance`). `bored`: a hole in the material, which must lie inside it with at least "
+            "`wall_thickness` of material all round; its volume times the structure's density is taken out of the "
+            "cut elements' mass. `auto`: `bored` when the cavity centre lies in the material, `surface` otherwise. "
+            "Not read for kind = \"prescribed\"."},
+    {.path = "damper.cavity.mount_tolerance", .type = ValueType::Real, .unit = "m", .default_toml = "1.0e-4",
+     .min = 0.0, .max = 0.01,
+     .doc = "Surface mount: the largest gap between the cavity and the surface, overlap with the material and "
+            "overhang of the footprint beyond the structure's edge that are accepted (a curved or faceted surface "
+            "under a flat box needs more)."},
+    {.path = "damper.cavity.wall_thickness", .type = ValueType::Real, .unit = "m", .default_toml = "5.0e-4",
+     .min = 0.0, .max = 0.1,
+     .doc = "Bored cavity: the least material left around the hole in every direction (to the outer surfaces "
+            "and the free edges of the structure)."},
+    {.path = "damper.cavity.remove_stiffness", .type = ValueType::Boolean, .default_toml = "false",
+     .doc = "Bored cavity: also scale the Young's modulus of the elements the hole cuts by their solid fraction "
+            "(their mass always is); false keeps their stiffness."},
     // attachment to a finite-element structure
     {.path = "damper.attachment", .type = ValueType::Table, .default_toml = "-",
      .doc = "How the cavity is fixed to a finite-element structure (not read for kind = \"prescribed\")."},
@@ -137,6 +159,13 @@ std::vector<DamperConfig> read_dampers(const Section& root) {
     if (norm(cav.axis) == 0.0) c.fail("axis", "must not be the zero vector");
     cav.axis = normalized(cav.axis);
     cav.roll = c.real("roll");
+    const std::string mount = c.string("mount");
+    cav.mount = mount == "surface" ? CavityConfig::Mount::Surface
+                : mount == "bored" ? CavityConfig::Mount::Bored
+                                   : CavityConfig::Mount::Auto;
+    cav.mount_tolerance = c.real("mount_tolerance");
+    cav.wall_thickness = c.real("wall_thickness");
+    cav.remove_stiffness = c.boolean("remove_stiffness");
 
     const Section p = d.table("particles");
     auto& pc = dc.particles;

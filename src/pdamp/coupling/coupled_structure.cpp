@@ -6,6 +6,7 @@
 #include <complex>
 
 #include "pdamp/core/error.hpp"
+#include "pdamp/coupling/cavity_placement.hpp"
 #include "pdamp/fem/attachments.hpp"
 #include "pdamp/fem/locate.hpp"
 #include "pdamp/fem/modal_solver.hpp"
@@ -36,20 +37,15 @@ CoupledStructure build_coupled_structure(const config::CaseConfig& c, const std:
   out.notes = built.notes;
   fem::Model& model = built.model;
 
-  // Cavities: placed in or on the structure; their empty mass is a point mass at the centre.
+  // Cavities: placed on or bored into the structure (a bore takes its material out of the model
+  // before the modes are solved); their empty mass is a point mass at the centre.
   std::vector<fem::Location> attach(dampers.size());
   for (std::size_t k = 0; k < dampers.size(); ++k) {
     const auto& d = dampers[k];
     const auto& a = c.dampers[k].attachment;
+    for (auto& line : place_cavity(model, c.dampers[k].cavity, d)) out.notes.push_back(std::move(line));
     const fem::Location centre = fem::locate(model, v3(d.rest_center));
-    const Vec3 to_foot = from(centre.foot) - d.rest_center;
-    const double reach = norm(to_foot) > 0 ? d.geometry.support(d.rest_rotation.transposed() * normalized(to_foot)) : 0.0;
-    if (centre.distance > reach + centre.thickness_allowance + 1e-9)
-      throw InputError(fmt::format(
-          "{}: the cavity of {} (centre ({:.6g}, {:.6g}, {:.6g}) m) does not sit in or on the structure: its centre "
-          "is {:.4g} m from the structure, more than its own extent {:.4g} m plus the half thickness {:.4g} m",
-          c.dampers[k].cavity.origin, d.name, d.rest_center.x, d.rest_center.y, d.rest_center.z, centre.distance, reach,
-          centre.thickness_allowance));
+    const double reach = norm(d.geometry.half_extent());
     const Vec3 point = a.point ? *a.point : from(centre.foot);
     attach[k] = locate_in_material(model, point, a.origin, "attachment point");
     if (a.mass > 0.0 || norm(a.rotary_inertia) > 0.0) {

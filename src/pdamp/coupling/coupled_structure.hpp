@@ -13,9 +13,10 @@
 //     Q_ext = -(e . Gamma_translation) a sin(w t)      (Gamma: participation factors)
 //   response along e_r at point p_r: x = e_r^T Phi_r q (relative; the base motion is added back
 //   for a base excitation).
-// Cavity placement: the cavity must sit in or on the structure: the structure point nearest its
-// centre may be no farther than the cavity's own extent in that direction plus the local half
-// thickness. Attachment, force and response points must lie in the material.
+// Cavity placement (cavity_placement.hpp): a cavity on the surface must have its footprint over
+// the structure and touch it without entering the material; a bored one must lie in the material
+// with cavity.wall_thickness all round, and its material is taken out of the model. Attachment,
+// force and response points must lie in the material.
 #include <string>
 #include <vector>
 

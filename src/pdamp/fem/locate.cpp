@@ -38,6 +38,38 @@ Eigen::Vector2d invert_bilinear(const ShellFrame& f, const Eigen::Vector2d& q) {
 
 }  // namespace
 
+// Ericson, Real-Time Collision Detection, 5.1.5: the Voronoi region of p among the triangle's
+// vertices, edges and face decides which feature is nearest.
+Vector3 triangle_nearest_weights(const Vector3& a, const Vector3& b, const Vector3& c, const Vector3& p) {
+  const Vector3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
+  const Vector3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    return {1 - v, v, 0};
+  }
+  const Vector3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    return {1 - w, 0, w};
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0, 1 - w, w};
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  return {1 - v - w, v, w};
+}
+
 NearestNode nearest_node(const Model& model, const Vector3& p) {
   if (model.nodes.empty()) throw InputError("structure has no node");
   NearestNode best{0, std::numeric_limits<double>::infinity()};
@@ -78,6 +110,24 @@ Location locate(const Model& model, const Vector3& p) {
       best.element = static_cast<int>(e);
       best.nodes.assign(el.nodes.begin(), el.nodes.end());
       best.weights = {n[0], n[1], n[2], n[3]};
+      best.foot = foot;
+      best.distance = dist;
+      best.thickness_allowance = 0.5 * model.shell_sections[static_cast<std::size_t>(el.section)].thickness;
+    }
+  }
+  for (std::size_t e = 0; e < model.triangles.size(); ++e) {
+    const TriShellElement& el = model.triangles[e];
+    const Vector3& a = model.nodes[static_cast<std::size_t>(el.nodes[0])];
+    const Vector3& b = model.nodes[static_cast<std::size_t>(el.nodes[1])];
+    const Vector3& c = model.nodes[static_cast<std::size_t>(el.nodes[2])];
+    const Vector3 w = triangle_nearest_weights(a, b, c, p);
+    const Vector3 foot = w[0] * a + w[1] * b + w[2] * c;
+    const double dist = (p - foot).norm();
+    if (dist < best.distance) {
+      best.kind = Location::Kind::Triangle;
+      best.element = static_cast<int>(e);
+      best.nodes.assign(el.nodes.begin(), el.nodes.end());
+      best.weights = {w[0], w[1], w[2]};
       best.foot = foot;
       best.distance = dist;
       best.thickness_allowance = 0.5 * model.shell_sections[static_cast<std::size_t>(el.section)].thickness;
