@@ -37,7 +37,9 @@ foreach(example ${examples})
 endforeach()
 
 # Bad input of a coupled case: misplaced cavity, attachment or response point, no frequencies.
-bad_input(cavity_off_structure "cavity_off_structure.toml:6: damper\\[0\\].cavity.center: the cavity of damper\\[0\\] .* does not sit in or on the structure")
+bad_input(cavity_off_structure "cavity_off_structure.toml:6: damper\\[0\\].cavity.center: the box does not sit on the structure: 22.5 mm between it and the surface")
+bad_input(cavity_over_edge "cavity_over_edge.toml:6: damper\\[0\\].cavity.center: the box's footprint leaves the structure by 8.0 mm beyond its edge at \\(0.182, 0, 0\\) m \\(50 % of its area over nothing")
+bad_input(bore_too_big "bore_too_big.toml:6: damper\\[0\\].cavity.center: the bored cylinder does not fit in the material: it breaks out by 3 mm .* misses by 3.5 mm")
 bad_input(attachment_off_structure "attachment_off_structure.toml:7: damper\\[0\\].attachment.point: the attachment point .* is off the structure")
 bad_input(sweep_without_frequencies "sweep.frequencies: give either `frequencies` or `start`, `stop` and `count` \\(a sweep with no frequencies\\)")
 bad_input(sweep_empty_list "sweep.frequencies: expected a number or a non-empty list")

@@ -96,6 +96,22 @@ TEST(CavityPlacement, BoxSunkIntoOrFloatingAboveThePlate) {
   EXPECT_NEAR(below.gap, 0.0, kExact);
 }
 
+TEST(CavityPlacement, BoxOnAStripSeesTheSectionNotItsWidth) {
+  // A 10 mm cube on a 20 x 5 mm strip: its centre 7.5 mm above the axis is outside the material
+  // (2.5 mm of half height), though within half the width; it sits on the upper face.
+  const Model m = strip(0.02, 0.005);
+  EXPECT_FALSE(in_material(m, {0.28, 0, 0.0075}));
+  EXPECT_TRUE(in_material(m, {0.28, 0.009, 0.002}));
+  const SurfaceMount s = measure_surface_mount(m, box({0.28, 0, 0.0075}, {0.01, 0.01, 0.01}));
+  EXPECT_NEAR(s.half_thickness, 0.0025, kExact);
+  EXPECT_NEAR(s.gap, 0.0, kExact);
+  EXPECT_EQ(s.overhang, 0.0);
+  // 8 mm off the axis across the width: 3 mm over the side face y = -0.01.
+  const SurfaceMount off = measure_surface_mount(m, box({0.28, -0.008, 0.0075}, {0.01, 0.01, 0.01}));
+  EXPECT_NEAR(off.overhang, 0.003, 1e-9);
+  EXPECT_NEAR(off.edge_point.y(), -0.01, kExact);
+}
+
 TEST(CavityPlacement, TiltedBoxTouchesAlongItsLowestEdge) {
   // A cube rolled 30 degrees about x: its lowest edge lies h (cos 30 + sin 30) below the centre.
   const double a = 30.0 * kPi / 180.0, h = 0.008;

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "pdamp/core/error.hpp"
-#include "pdamp/fem/locate.hpp"
 #include "pdamp/fem/placement.hpp"
 
 namespace pdamp::coupling {
@@ -97,8 +96,8 @@ std::vector<std::string> place_cavity(fem::Model& model, const config::CavityCon
   const fem::CavityBody body = body_of(damper);
   config::CavityConfig::Mount mount = cavity.mount;
   if (mount == config::CavityConfig::Mount::Auto)
-    mount = fem::locate(model, body.center).inside() ? config::CavityConfig::Mount::Bored
-                                                     : config::CavityConfig::Mount::Surface;
+    mount = fem::in_material(model, body.center) ? config::CavityConfig::Mount::Bored
+                                                 : config::CavityConfig::Mount::Surface;
   if (mount == config::CavityConfig::Mount::Bored) return bore(model, cavity, body, damper.name);
   return place_on_surface(model, cavity, body, damper.name);
 }

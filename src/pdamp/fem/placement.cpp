@@ -35,7 +35,9 @@ Vector3 normal_at(const Model& model, const Location& loc, const Vector3& p) {
     const Vector3 ex = (node(el.nodes[1]) - node(el.nodes[0])).normalized();
     const Vector3 ez = (s.orientation - s.orientation.dot(ex) * ex).normalized();
     const Vector3 ey = ez.cross(ex);
-    n = std::abs(to_p.dot(ey)) > std::abs(to_p.dot(ez)) ? ey : ez;
+    // The face of the section's equivalent rectangle (b_y, b_z) the point lies beyond.
+    const double by = std::sqrt(12 * s.iz / s.area), bz = std::sqrt(12 * s.iy / s.area);
+    n = std::abs(to_p.dot(ey)) / by > std::abs(to_p.dot(ez)) / bz ? ey : ez;
   } else if (to_p.norm() > 0) {
     n = to_p.normalized();
   }
@@ -44,6 +46,8 @@ Vector3 normal_at(const Model& model, const Location& loc, const Vector3& p) {
 
 }  // namespace
 
+bool in_material(const Model& model, const Vector3& x) { return MaterialProbe(model, x, 0.0).holder(x) >= 0; }
+
 SurfaceMount measure_surface_mount(const Model& model, const CavityBody& body, int grid) {
   if (!has_elements(model)) throw InputError("the structure has no element to place a cavity on");
   SurfaceMount r;
@@ -51,10 +55,11 @@ SurfaceMount measure_surface_mount(const Model& model, const CavityBody& body, i
   r.foot = loc.foot;
   r.normal = normal_at(model, loc, body.center);
   r.centre_distance = loc.distance;
-  r.half_thickness = loc.thickness_allowance;
-  r.centre_in_material = loc.inside();
   const MaterialProbe probe(model, body.center, body.half.norm() + loc.distance);
+  r.centre_in_material = probe.holder(body.center) >= 0;
   const Vector3& n = r.normal;
+  for (const auto& [t0, t1] : probe.along(r.foot, n))
+    if (t0 <= 0 && t1 >= 0) r.half_thickness = std::max(r.half_thickness, t1);
   // Grid axes across n, along the cavity axis most nearly across n (cells aligned with a box's face).
   int across = 0;
   (body.rotation.transpose() * n).cwiseAbs().minCoeff(&across);

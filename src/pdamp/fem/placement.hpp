@@ -3,8 +3,8 @@
 // beams; built-in or read from a mesh), and what a bored cavity takes out of it.
 //
 // Surface mount (a box or canister fixed on the outside). n is the structure's normal at the
-// point nearest the cavity centre (shell: the element normal; beam: the section axis nearest to
-// the direction of the centre), pointing towards the cavity. Lines x = g + t n through a grid of
+// point nearest the cavity centre (shell: the element normal; beam: the axis of the section's
+// equivalent rectangle whose face the centre lies beyond), pointing towards the cavity. Lines x = g + t n through a grid of
 // points g over the cavity's shadow (its projection along n: the footprint) give
 //   footprint area  A = sum of the cells whose line crosses the cavity
 //   over nothing    the cells whose line crosses no material; the overhang is the largest
@@ -44,7 +44,7 @@ struct SurfaceMount {
   Vector3 foot = Vector3::Zero();      // structure point nearest the cavity centre
   Vector3 normal = Vector3::UnitZ();   // from the structure towards the cavity
   double centre_distance = 0.0;        // |centre - foot|, m
-  double half_thickness = 0.0;         // of the structure at the foot, m
+  double half_thickness = 0.0;         // of the material at the foot, along the normal, m
   double footprint_area = 0.0;         // m^2
   double area_over_nothing = 0.0;      // m^2
   double overhang = 0.0;               // m
@@ -55,6 +55,10 @@ struct SurfaceMount {
   Vector3 penetration_point = Vector3::Zero();
   bool centre_in_material = false;
 };
+// Whether x lies in the material (in some element's solid, material_probe.hpp; for a beam its
+// section's equivalent rectangle, not locate()'s allowance of half the larger dimension).
+bool in_material(const Model& model, const Vector3& x);
+
 // Throws InputError for a model without elements.
 SurfaceMount measure_surface_mount(const Model& model, const CavityBody& body, int grid = 40);
 
