@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
-#include "pdamp/fem/modal_integrator.hpp"
 
 namespace pdamp::coupling {
 
@@ -24,6 +24,28 @@ CoupledSystem::CoupledSystem(const CoupledStructure& structure, std::vector<dem:
   q_sub_.setZero(n);
   qdot_sub_.setZero(n);
   load_sum_.setZero(n);
+  external_load_.setZero(n);
+}
+
+void CoupledSystem::add_reference_dashpot(const ReferenceDashpot& d) {
+  if (d.cavity >= structure_.cavities.size() || !(d.coefficient >= 0.0))
+    throw std::invalid_argument("reference dashpot: cavity index out of range or negative coefficient");
+  dashpots_.push_back(d);
+  dashpot_force_.push_back({});
+}
+
+Vec3 CoupledSystem::cavity_force(std::size_t c) const {
+  Vec3 f = c < beds_.size() ? beds_[c].wall_load().force : Vec3{};
+  for (std::size_t i = 0; i < dashpots_.size(); ++i)
+    if (dashpots_[i].cavity == c) f += dashpot_force_[i];
+  return f;
+}
+
+void CoupledSystem::update_dashpots(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) {
+  for (std::size_t i = 0; i < dashpots_.size(); ++i) {
+    const Vec3 v = pose_at(dashpots_[i].cavity, q, qdot, t).velocity;
+    dashpot_force_[i] = v * (-dashpots_[i].coefficient);
+  }
 }
 
 bool CoupledSystem::has_particles() const {
@@ -39,14 +61,10 @@ void CoupledSystem::set_drive(double frequency, double amplitude, double dt, int
   dt_ = dt;
   substeps_ = std::max(1, substeps);
   time_ = 0.0;  // a new point starts its own clock: the drive is amplitude sin(w t)
-  const int n = structure_.num_modes();
-  a00_.resize(n), a01_.resize(n), a10_.resize(n), a11_.resize(n), b0_.resize(n), b1_.resize(n);
-  for (int k = 0; k < n; ++k) {
-    const fem::ModalTransition tr = fem::modal_transition(structure_.modes.omega[k], structure_.modes.zeta[k], dt);
-    a00_[k] = tr.a00, a01_[k] = tr.a01, a10_[k] = tr.a10, a11_[k] = tr.a11, b0_[k] = tr.b0, b1_[k] = tr.b1;
-  }
+  flow_ = fem::ModalIntegrator(structure_.modes, dt);
   // Continuation: the particles keep their state; the beds adopt the new step.
   for (std::size_t c = 0; c < beds_.size(); ++c) beds_[c].prepare(cavity_pose(c), dem_dt());
+  update_dashpots(time_, q_, qdot_);
   update_particle_load();
   update_acceleration();
 }
@@ -66,6 +84,7 @@ void CoupledSystem::start_from_linear_steady_state() {
     }
     beds_[c].prepare(after, dem_dt());
   }
+  update_dashpots(time_, q_, qdot_);
   update_particle_load();
   update_acceleration();
 }
@@ -103,6 +122,12 @@ void CoupledSystem::update_particle_load() {
     f << l.force.x, l.force.y, l.force.z, l.moment.x, l.moment.y, l.moment.z;
     particle_load_.noalias() += structure_.cavities[c].rows.transpose() * f;
   }
+  for (std::size_t i = 0; i < dashpots_.size(); ++i) {
+    Eigen::Matrix<double, 6, 1> f;
+    const Vec3& d = dashpot_force_[i];
+    f << d.x, d.y, d.z, 0.0, 0.0, 0.0;
+    particle_load_.noalias() += structure_.cavities[dashpots_[i].cavity].rows.transpose() * f;
+  }
 }
 
 void CoupledSystem::update_acceleration() {
@@ -132,19 +157,13 @@ void CoupledSystem::step() {
   q_start_ = q_;                                                      // 2. exact flow
   qdot_start_ = qdot_;
   const double e0 = structure_energy();
-  const double fext = drive(time_ + h);
-  double work = 0.0;
-  for (int k = 0; k < q_.size(); ++k) {
-    const double load = structure_.unit_load[k] * fext;
-    const double qn = a00_[k] * q_[k] + a01_[k] * qdot_[k] + b0_[k] * load;
-    qdot_[k] = a10_[k] * q_[k] + a11_[k] * qdot_[k] + b1_[k] * load;
-    work += load * (qn - q_[k]);
-    q_[k] = qn;
-  }
+  external_load_.noalias() = structure_.unit_load * drive(time_ + h);
+  flow_.advance(q_, qdot_, external_load_);
+  const double work = external_load_.dot(q_ - q_start_);
   ledger_.input_work += work;
   ledger_.damping += work - (structure_energy() - e0);
 
-  if (has_particles()) {                                              // 3.-4. walls move, DEM steps
+  if (has_contents()) {                                               // 3.-4. walls move, DEM steps
     load_sum_.setZero();
     const double t0 = time_;
     for (int j = 1; j <= substeps_; ++j) {
@@ -159,6 +178,9 @@ void CoupledSystem::step() {
           ledger_.base_work += dot(-beds_[c].wall_load().force, structure_.excitation_direction) *
                                (-amplitude_ / omega_drive_ * std::cos(omega_drive_ * t)) * dem_dt();
       }
+      update_dashpots(t, q_sub_, qdot_sub_);
+      for (std::size_t i = 0; i < dashpots_.size(); ++i)
+        ledger_.dashpot -= dot(dashpot_force_[i], pose_at(dashpots_[i].cavity, q_sub_, qdot_sub_, t).velocity) * dem_dt();
       update_particle_load();                                         // 5. particles' load
       load_sum_ += particle_load_;
     }
