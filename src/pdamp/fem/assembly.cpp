@@ -4,8 +4,10 @@
 
 #include "pdamp/core/error.hpp"
 #include "pdamp/fem/beam3d.hpp"
+#include "pdamp/fem/constraints.hpp"
 #include "pdamp/fem/mass_lumping.hpp"
 #include "pdamp/fem/shell_mitc4.hpp"
+#include "pdamp/fem/shell_tri3.hpp"
 
 namespace pdamp::fem {
 
@@ -35,6 +37,11 @@ std::array<Vector3, 4> shell_coords(const Model& m, const ShellElement& e) {
           m.nodes[static_cast<std::size_t>(e.nodes[2])], m.nodes[static_cast<std::size_t>(e.nodes[3])]};
 }
 
+std::array<Vector3, 3> tri_coords(const Model& m, const TriShellElement& e) {
+  return {m.nodes[static_cast<std::size_t>(e.nodes[0])], m.nodes[static_cast<std::size_t>(e.nodes[1])],
+          m.nodes[static_cast<std::size_t>(e.nodes[2])]};
+}
+
 SparseMatrix build(int n, const Triplets& t) {
   SparseMatrix a(n, n);
   a.setFromTriplets(t.begin(), t.end());
@@ -59,6 +66,7 @@ SparseMatrix restrict_matrix(const SparseMatrix& full, const DofMap& map) {
 }  // namespace
 
 Eigen::VectorXd DofMap::expand(const Eigen::VectorXd& free) const {
+  if (has_links()) return transform * free;
   Eigen::VectorXd full = Eigen::VectorXd::Zero(num_global());
   for (int i = 0; i < num_free(); ++i) full[global_index[static_cast<std::size_t>(i)]] = free[i];
   return full;
@@ -70,13 +78,22 @@ Eigen::VectorXd DofMap::restrict(const Eigen::VectorXd& full) const {
   return free;
 }
 
+Eigen::VectorXd DofMap::reduce_load(const Eigen::VectorXd& full) const {
+  if (has_links()) return transform.transpose() * full;
+  return restrict(full);
+}
+
 SparseMatrix assemble_full_stiffness(const Model& model) {
   model.validate();
   Triplets t;
-  t.reserve(model.shells.size() * 576 + model.beams.size() * 144 + 64);
+  t.reserve(model.shells.size() * 576 + model.triangles.size() * 324 + model.beams.size() * 144 + 64);
   for (const ShellElement& e : model.shells) {
     const ShellSection& s = model.shell_sections[static_cast<std::size_t>(e.section)];
     scatter<4>(t, shell_stiffness(shell_coords(model, e), s.thickness, model.materials[static_cast<std::size_t>(s.material)]), e.nodes);
+  }
+  for (const TriShellElement& e : model.triangles) {
+    const ShellSection& s = model.shell_sections[static_cast<std::size_t>(e.section)];
+    scatter<3>(t, tri_shell_stiffness(tri_coords(model, e), s.thickness, model.materials[static_cast<std::size_t>(s.material)]), e.nodes);
   }
   for (const BeamElement& e : model.beams) {
     const BeamSection& s = model.beam_sections[static_cast<std::size_t>(e.section)];
@@ -88,18 +105,33 @@ SparseMatrix assemble_full_stiffness(const Model& model) {
     for (int c = 0; c < 6; ++c)
       if (s.stiffness[c] != 0.0) t.emplace_back(6 * s.node + c, 6 * s.node + c, s.stiffness[c]);
   for (const auto& [d, k] : model.dof_stiffness) t.emplace_back(d, d, k);
+  // Scalar springs: k (u_a - u_b)^2 / 2, or k u_a^2 / 2 to the ground.
+  for (const DofSpring& s : model.dof_springs) {
+    t.emplace_back(s.dof_a, s.dof_a, s.stiffness);
+    if (s.dof_b >= 0) {
+      t.emplace_back(s.dof_b, s.dof_b, s.stiffness);
+      t.emplace_back(s.dof_a, s.dof_b, -s.stiffness);
+      t.emplace_back(s.dof_b, s.dof_a, -s.stiffness);
+    }
+  }
   return build(model.num_dofs(), t);
 }
 
 SparseMatrix assemble_full_mass(const Model& model, MassKind kind) {
   model.validate();
   Triplets t;
-  t.reserve(model.shells.size() * 576 + model.beams.size() * 144 + 64);
+  t.reserve(model.shells.size() * 576 + model.triangles.size() * 324 + model.beams.size() * 144 + 64);
   for (const ShellElement& e : model.shells) {
     const ShellSection& s = model.shell_sections[static_cast<std::size_t>(e.section)];
     const Matrix24 m = shell_consistent_mass(shell_coords(model, e), s.thickness, model.materials[static_cast<std::size_t>(s.material)]);
     if (kind == MassKind::Consistent) scatter<4>(t, m, e.nodes);
     else scatter_diagonal<4>(t, hrz_lumped_diagonal(m), e.nodes);
+  }
+  for (const TriShellElement& e : model.triangles) {
+    const ShellSection& s = model.shell_sections[static_cast<std::size_t>(e.section)];
+    const Matrix18 m = tri_shell_consistent_mass(tri_coords(model, e), s.thickness, model.materials[static_cast<std::size_t>(s.material)]);
+    if (kind == MassKind::Consistent) scatter<3>(t, m, e.nodes);
+    else scatter_diagonal<3>(t, hrz_lumped_diagonal(m), e.nodes);
   }
   for (const BeamElement& e : model.beams) {
     const BeamSection& s = model.beam_sections[static_cast<std::size_t>(e.section)];
@@ -122,9 +154,63 @@ SparseMatrix assemble_full_mass(const Model& model, MassKind kind) {
   return build(model.num_dofs(), t);
 }
 
+namespace {
+
+// With links: eliminate the dependent DOFs through T, then drop the retained DOFs that nothing
+// touches (zero diagonal of both reduced matrices; both are positive semi-definite, so the whole
+// row and column is zero and dropping it is exact).
+AssembledSystem assemble_with_links(const Model& model, const SparseMatrix& k, const SparseMatrix& m) {
+  const std::vector<DependentDof> links = link_constraints(model);
+  const int n = model.num_dofs();
+  const auto is_fixed = [&](int i) { return i < static_cast<int>(model.fixed.size()) && model.fixed[static_cast<std::size_t>(i)]; };
+  std::vector<char> dependent(static_cast<std::size_t>(n), 0);
+  for (const DependentDof& d : links) dependent[static_cast<std::size_t>(d.dof)] = 1;
+  const auto make_transform = [&](const std::vector<int>& column_of, int columns) {
+    Triplets t;
+    for (int i = 0; i < n; ++i)
+      if (column_of[static_cast<std::size_t>(i)] >= 0) t.emplace_back(i, column_of[static_cast<std::size_t>(i)], 1.0);
+    for (const DependentDof& d : links)
+      for (const auto& [j, c] : d.terms)
+        if (column_of[static_cast<std::size_t>(j)] >= 0) t.emplace_back(d.dof, column_of[static_cast<std::size_t>(j)], c);
+    SparseMatrix tm(n, columns);
+    tm.setFromTriplets(t.begin(), t.end());
+    tm.makeCompressed();
+    return tm;
+  };
+  std::vector<int> candidate(static_cast<std::size_t>(n), -1);
+  int nc = 0;
+  for (int i = 0; i < n; ++i)
+    if (!is_fixed(i) && !dependent[static_cast<std::size_t>(i)]) candidate[static_cast<std::size_t>(i)] = nc++;
+  const SparseMatrix t0 = make_transform(candidate, nc);
+  const Eigen::VectorXd kd = SparseMatrix(t0.transpose() * k * t0).diagonal();
+  const Eigen::VectorXd md = SparseMatrix(t0.transpose() * m * t0).diagonal();
+  AssembledSystem out;
+  out.dofs.free_index.assign(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    const int c = candidate[static_cast<std::size_t>(i)];
+    if (c < 0 || (kd[c] == 0.0 && md[c] == 0.0)) continue;
+    out.dofs.free_index[static_cast<std::size_t>(i)] = out.dofs.num_free();
+    out.dofs.global_index.push_back(i);
+  }
+  if (out.dofs.num_free() == 0) throw InputError("structure: every degree of freedom is fixed; nothing can move");
+  out.dofs.transform = make_transform(out.dofs.free_index, out.dofs.num_free());
+  const SparseMatrix& tm = out.dofs.transform;
+  out.stiffness = SparseMatrix(tm.transpose() * k * tm);
+  out.mass = SparseMatrix(tm.transpose() * m * tm);
+  // T^T A T is symmetric in exact arithmetic; make it so in floating point as well.
+  out.stiffness = SparseMatrix(0.5 * (out.stiffness + SparseMatrix(out.stiffness.transpose())));
+  out.mass = SparseMatrix(0.5 * (out.mass + SparseMatrix(out.mass.transpose())));
+  out.stiffness.makeCompressed();
+  out.mass.makeCompressed();
+  return out;
+}
+
+}  // namespace
+
 AssembledSystem assemble(const Model& model, MassKind kind) {
   const SparseMatrix k = assemble_full_stiffness(model);
   const SparseMatrix m = assemble_full_mass(model, kind);
+  if (!model.rigid_links.empty() || !model.interpolation_links.empty()) return assemble_with_links(model, k, m);
   AssembledSystem out;
   const int n = model.num_dofs();
   out.dofs.free_index.assign(static_cast<std::size_t>(n), -1);

@@ -6,6 +6,13 @@
 // no element, spring or mass touches (zero stiffness and zero mass) are fixed automatically so
 // the system stays regular (e.g. the unused DOFs of an SDOF node). Matrices are symmetric, both
 // triangles stored, column-major (Eigen::SparseMatrix<double>).
+//
+// Rigid and interpolation links (constraints.hpp) add exact multipoint constraints: the dependent
+// DOFs are eliminated too, u_full = T u_r with T (num_global x num_free) holding an identity row
+// per retained DOF and the link coefficients in the rows of dependent DOFs; then
+// K_r = T^T K T, M_r = T^T M T, and loads reduce as f_r = T^T f. Without links T is the plain
+// selection of the free DOFs and is not stored (the matrices and maps are exactly those of the
+// selection).
 #include <Eigen/SparseCore>
 
 #include <vector>
@@ -18,15 +25,23 @@ enum class MassKind { Consistent, Lumped };
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-// Global DOF (6 * node + component) <-> free-DOF index.
+// Global DOF (6 * node + component) <-> free-DOF index. Every free (retained) DOF is one global
+// DOF; dependent DOFs of links have free_index -1 like fixed ones, and follow from `transform`.
 struct DofMap {
-  std::vector<int> free_index;   // per global DOF; -1 when fixed
+  std::vector<int> free_index;   // per global DOF; -1 when fixed or dependent
   std::vector<int> global_index; // per free DOF
+  SparseMatrix transform;        // T, num_global x num_free; empty (0 x 0) when the model has no links
   int num_free() const { return static_cast<int>(global_index.size()); }
   int num_global() const { return static_cast<int>(free_index.size()); }
-  // Full-length vector (fixed DOFs = 0) from a free-DOF vector, and back.
+  bool has_links() const { return transform.rows() > 0; }
+  // Full-length displacement (fixed DOFs = 0, dependent DOFs from the links): T u_free.
   Eigen::VectorXd expand(const Eigen::VectorXd& free) const;
+  // The free DOFs' values of a full-length displacement (exact inverse of expand for vectors
+  // that satisfy the constraints, e.g. mode shapes and rigid-body motions).
   Eigen::VectorXd restrict(const Eigen::VectorXd& full) const;
+  // A full-length load (forces and moments on global DOFs) as the work-equivalent load on the
+  // free DOFs: T^T f (the selection of the free entries without links).
+  Eigen::VectorXd reduce_load(const Eigen::VectorXd& full) const;
 };
 
 struct AssembledSystem {

@@ -19,7 +19,18 @@ Model build_rectangular_plate(const PlateSpec& s) {
       m.add_node(s.origin + Vector3(s.length * i / nx, s.width * j / ny, 0.0));
   const auto id = [nx](int i, int j) { return j * (nx + 1) + i; };
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) m.shells.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)}, 0});
+    for (int i = 0; i < nx; ++i) {
+      const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      if (!s.triangles) {
+        m.shells.push_back({{a, b, c, d}, 0});
+      } else if ((i + j) % 2 == 0) {
+        m.triangles.push_back({{a, b, c}, 0});
+        m.triangles.push_back({{a, c, d}, 0});
+      } else {
+        m.triangles.push_back({{a, b, d}, 0});
+        m.triangles.push_back({{b, c, d}, 0});
+      }
+    }
   auto& all = m.node_sets["all"];
   for (int n = 0; n < m.num_nodes(); ++n) all.push_back(n);
   for (int j = 0; j <= ny; ++j) {

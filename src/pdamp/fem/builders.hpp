@@ -1,5 +1,6 @@
 #pragma once
-// Model builders: a rectangular flat plate of MITC4 shells, a straight beam, and a one-node SDOF.
+// Model builders: a rectangular flat plate of MITC4 shells (or three-node shells), a straight
+// beam, and a one-node SDOF.
 #include <vector>
 
 #include "pdamp/fem/model.hpp"
@@ -20,6 +21,13 @@ struct PlateSpec {
   Material material;
   Vector3 origin = Vector3::Zero();
   std::vector<PlateEdge> clamped;  // edges with all six DOFs fixed
+  // Three-node shells (shell_tri3.hpp) on the same nodes: each grid cell split in two along the
+  // diagonal that alternates from cell to cell, (i + j) even: (i, j)-(i+1, j+1), odd:
+  // (i+1, j)-(i, j+1) (the "union jack" pattern). Unlike one diagonal direction throughout, the
+  // pattern is mirror-symmetric about both centre lines, so symmetric and antisymmetric
+  // (bending and torsion) modes stay uncoupled and no direction is stiffer than its mirror; it
+  // keeps the node count, unlike the crossed pattern with a centre node per cell.
+  bool triangles = false;
 };
 Model build_rectangular_plate(const PlateSpec& spec);
 

@@ -36,6 +36,34 @@ Eigen::Vector2d invert_bilinear(const ShellFrame& f, const Eigen::Vector2d& q) {
   return s;
 }
 
+// Nearest point of the triangle (a, b, c) to p, as barycentric weights (w_a, w_b, w_c).
+Eigen::Vector3d triangle_weights(const Vector3& p, const Vector3& a, const Vector3& b, const Vector3& c) {
+  const Vector3 e1 = b - a, e2 = c - a, d = p - a;
+  // In-plane barycentric coordinates of the projection: Gram system of (e1, e2).
+  const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2);
+  const double det = g11 * g22 - g12 * g12;
+  const double s = (g22 * d.dot(e1) - g12 * d.dot(e2)) / det;
+  const double t = (g11 * d.dot(e2) - g12 * d.dot(e1)) / det;
+  if (s >= 0 && t >= 0 && s + t <= 1) return {1 - s - t, s, t};
+  // Outside: the nearest point of the three sides.
+  Eigen::Vector3d best(1, 0, 0);
+  double best_d = std::numeric_limits<double>::infinity();
+  const Vector3* v[3] = {&a, &b, &c};
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    const Vector3 e = *v[j] - *v[i];
+    const double u = std::clamp((p - *v[i]).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    const double dist = (p - (*v[i] + u * e)).squaredNorm();
+    if (dist < best_d) {
+      best_d = dist;
+      best.setZero();
+      best[i] = 1 - u;
+      best[j] = u;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 NearestNode nearest_node(const Model& model, const Vector3& p) {
@@ -78,6 +106,24 @@ Location locate(const Model& model, const Vector3& p) {
       best.element = static_cast<int>(e);
       best.nodes.assign(el.nodes.begin(), el.nodes.end());
       best.weights = {n[0], n[1], n[2], n[3]};
+      best.foot = foot;
+      best.distance = dist;
+      best.thickness_allowance = 0.5 * model.shell_sections[static_cast<std::size_t>(el.section)].thickness;
+    }
+  }
+  for (std::size_t e = 0; e < model.triangles.size(); ++e) {
+    const TriShellElement& el = model.triangles[e];
+    const Vector3& a = model.nodes[static_cast<std::size_t>(el.nodes[0])];
+    const Vector3& b = model.nodes[static_cast<std::size_t>(el.nodes[1])];
+    const Vector3& c = model.nodes[static_cast<std::size_t>(el.nodes[2])];
+    const Eigen::Vector3d w = triangle_weights(p, a, b, c);
+    const Vector3 foot = w[0] * a + w[1] * b + w[2] * c;
+    const double dist = (p - foot).norm();
+    if (dist < best.distance) {
+      best.kind = Location::Kind::Triangle;
+      best.element = static_cast<int>(e);
+      best.nodes.assign(el.nodes.begin(), el.nodes.end());
+      best.weights = {w[0], w[1], w[2]};
       best.foot = foot;
       best.distance = dist;
       best.thickness_allowance = 0.5 * model.shell_sections[static_cast<std::size_t>(el.section)].thickness;

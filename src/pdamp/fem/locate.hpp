@@ -4,7 +4,10 @@
 // coordinates.
 //
 // Shell elements: the point is projected on the element's plane and the bilinear map is inverted
-// (Newton); outside the element the natural coordinates are clamped to the boundary. Beam
+// (Newton); outside the element the natural coordinates are clamped to the boundary. Triangles:
+// the point is projected on the triangle's plane and its barycentric coordinates (the linear
+// shape functions) are the weights; outside, the foot is the nearest point of the nearest side,
+// so the weights stay in [0, 1]. Beam
 // elements: projection on the segment. `distance` is |p - foot|, the gap from the point to the
 // mid-surface (shell) or axis (beam). `thickness_allowance` is the half thickness of the shell, or
 // the half depth of the beam section, at the foot: a point with distance <= allowance lies in the
@@ -22,8 +25,8 @@ struct NearestNode {
 };
 
 struct Location {
-  enum class Kind { Node, Shell, Beam } kind = Kind::Node;
-  int element = -1;             // index into Model::shells or Model::beams; -1 for Kind::Node
+  enum class Kind { Node, Shell, Triangle, Beam } kind = Kind::Node;
+  int element = -1;             // index into Model::shells, Model::triangles or Model::beams; -1 for Kind::Node
   std::vector<int> nodes;       // nodes whose motion interpolates the foot point
   std::vector<double> weights;  // interpolation weights, summing to one
   Vector3 foot = Vector3::Zero();  // nearest point of the mid-surface / axis / node, m

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "pdamp/core/error.hpp"
+#include "pdamp/fem/element_quality.hpp"
 
 namespace pdamp::fem {
 
@@ -63,12 +64,40 @@ void Model::validate() const {
     if (beams[e].nodes[0] == beams[e].nodes[1])
       throw InputError(fmt::format("model: beam element {} joins node {} to itself", e, beams[e].nodes[0]));
   }
+  for (std::size_t e = 0; e < triangles.size(); ++e) {
+    const auto& t = triangles[e].nodes;
+    for (int n : t) check_node(n, "triangular shell element", e);
+    if (triangles[e].section < 0 || triangles[e].section >= static_cast<int>(shell_sections.size()))
+      throw InputError(fmt::format("model: triangular shell element {} has no section", e));
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
+      throw InputError(fmt::format("model: triangular shell element {} uses one node twice", e));
+  }
   for (std::size_t i = 0; i < springs.size(); ++i) check_node(springs[i].node, "spring", i);
+  for (std::size_t i = 0; i < dof_springs.size(); ++i) {
+    const DofSpring& s = dof_springs[i];
+    if (s.dof_a < 0 || s.dof_a >= num_dofs() || s.dof_b >= num_dofs())
+      throw InputError(fmt::format("model: scalar spring {} refers to DOF {} / {} (the model has {})", i, s.dof_a, s.dof_b, num_dofs()));
+    if (s.dof_a == s.dof_b)
+      throw InputError(fmt::format("model: scalar spring {} joins DOF {} to itself", i, s.dof_a));
+    if (!(s.stiffness >= 0) || !std::isfinite(s.stiffness))
+      throw InputError(fmt::format("model: scalar spring {} has stiffness {}; allowed: >= 0", i, s.stiffness));
+  }
+  for (std::size_t i = 0; i < rigid_links.size(); ++i) {
+    check_node(rigid_links[i].independent, "rigid link", i);
+    for (int n : rigid_links[i].dependent) check_node(n, "rigid link", i);
+  }
+  for (std::size_t i = 0; i < interpolation_links.size(); ++i) {
+    check_node(interpolation_links[i].reference, "interpolation link", i);
+    for (int n : interpolation_links[i].nodes) check_node(n, "interpolation link", i);
+  }
+  if (!node_labels.empty() && node_labels.size() != nodes.size())
+    throw InputError(fmt::format("model: {} node labels for {} nodes", node_labels.size(), nodes.size()));
   for (std::size_t i = 0; i < point_masses.size(); ++i)
     for (int n : point_masses[i].nodes) check_node(n, "point mass", i);
   for (const auto& [name, set] : node_sets)
     for (int n : set)
       if (n < 0 || n >= num_nodes()) throw InputError(fmt::format("model: node set '{}' refers to node {}", name, n));
+  refuse_degenerate_elements(*this);
 }
 
 }  // namespace pdamp::fem

@@ -160,7 +160,8 @@ struct Model {
   // unknown or empty.
   void clamp(const std::string& node_set);
   void fix_dof(int node, int component);
-  // Checks indices and positive properties; throws InputError naming the first problem.
+  // Checks indices and positive properties, and refuses degenerate elements
+  // (element_quality.hpp); throws InputError naming the first problem.
   void validate() const;
 };
 

@@ -46,6 +46,12 @@ Eigen::VectorXd solve_static(const AssembledSystem& s, const Eigen::VectorXd& f)
 }
 
 Eigen::VectorXd nodal_load(const DofMap& dofs, int node, const Vector6& load) {
+  if (dofs.has_links()) {
+    // A load on a dependent DOF acts through the links: T^T f.
+    Eigen::VectorXd full = Eigen::VectorXd::Zero(dofs.num_global());
+    full.segment<6>(6 * node) = load;
+    return dofs.reduce_load(full);
+  }
   Eigen::VectorXd f = Eigen::VectorXd::Zero(dofs.num_free());
   for (int c = 0; c < 6; ++c) {
     const int i = dofs.free_index.at(static_cast<std::size_t>(6 * node + c));

@@ -47,6 +47,7 @@ std::string modes_csv(const fem::ModalModel& modes, const std::vector<std::strin
 std::string modes_vtu(const fem::Model& model, const fem::ModalModel& modes, int mode) {
   std::vector<std::pair<std::vector<int>, int>> cells;  // nodes, VTK type
   for (const auto& e : model.shells) cells.push_back({{e.nodes.begin(), e.nodes.end()}, 9});
+  for (const auto& e : model.triangles) cells.push_back({{e.nodes.begin(), e.nodes.end()}, 5});
   for (const auto& e : model.beams) cells.push_back({{e.nodes[0], e.nodes[1]}, 3});
   if (cells.empty())
     for (int n = 0; n < model.num_nodes(); ++n) cells.push_back({{n}, 1});
