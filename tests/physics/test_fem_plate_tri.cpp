@@ -38,15 +38,15 @@ std::vector<double> square_lambdas(int n, bool triangles) {
 }
 
 TEST(FemPlateTriangles, CantileverSquarePlateConverges) {
-  // Thin (a/h = 1000): DKT has no shear, so no locking. Errors must fall under refinement
-  // (16 -> 32 elements per side, at least by 2.5: the h^2 rate gives 4) and be within 1.5 % at
-  // 32 x 32 (64 triangles per row), the reference's own precision being ~0.01 %.
+  // Thin (a/h = 1000): DKT has no shear, so no locking. Within 0.5 % at 32 x 32 (two triangles
+  // per cell), and errors above 0.05 % (five times the reference's own precision, ~0.01 %) must
+  // fall by at least 2.5 from 16 to 32 cells per side (the h^2 rate gives 4).
   const auto l16 = square_lambdas(16, true), l32 = square_lambdas(32, true);
   for (int k = 0; k < 5; ++k) {
     const double e16 = l16[static_cast<std::size_t>(k)] / kLambda[k] - 1, e32 = l32[static_cast<std::size_t>(k)] / kLambda[k] - 1;
     std::printf("square plate, triangles, mode %d: error %+.3f %% (16 x 16), %+.3f %% (32 x 32)\n", k + 1, 100 * e16, 100 * e32);
-    EXPECT_LT(std::abs(e32), 0.015) << "mode " << k + 1;
-    EXPECT_GT(std::abs(e16) / std::abs(e32), 2.5) << "mode " << k + 1;
+    EXPECT_LT(std::abs(e32), 0.005) << "mode " << k + 1;
+    if (std::abs(e16) > 5e-4) EXPECT_GT(std::abs(e16) / std::abs(e32), 2.5) << "mode " << k + 1;
   }
 }
 
@@ -67,8 +67,10 @@ TEST(FemPlateTriangles, QuickstartPlateMatchesQuadsOnTheSameNodes) {
   // The quickstart plate (20 x 6 cells) in triangles and in quads, same 147 nodes, and both
   // against a converged reference (quads at 80 x 24, whose first modes are within ~0.05 % of
   // the limit by the h^2 rate measured in test_fem_plate.cpp). Bending and torsion modes of the
-  // two meshes agree within 1 % of each other (the acceptance figure), and each is
-  // within 1.5 % of the reference.
+  // two meshes agree within 1 % of each other (the acceptance figure for triangles on the same
+  // nodes), and each is within 2 % of the reference: the 20 x 6 mesh's own discretisation error,
+  // which grows as the square of the mode's wavenumber (quads: +0.1 % for bending 1 to +1.8 % for
+  // bending 3).
   ModalOptions o;
   o.count = 5;
   const Model quads = build_rectangular_plate(quickstart_plate(20, 6, false));
@@ -90,8 +92,8 @@ TEST(FemPlateTriangles, QuickstartPlateMatchesQuadsOnTheSameNodes) {
     if (cq[kq].rfind("bending", 0) != 0 && cq[kq].rfind("torsion", 0) != 0) continue;
     ++checked;
     EXPECT_LT(std::abs(mt.omega[k] / mq.omega[k] - 1), 0.01) << "mode " << k + 1;
-    EXPECT_LT(std::abs(mq.omega[k] / mr.omega[k] - 1), 0.015) << "mode " << k + 1;
-    EXPECT_LT(std::abs(mt.omega[k] / mr.omega[k] - 1), 0.015) << "mode " << k + 1;
+    EXPECT_LT(std::abs(mq.omega[k] / mr.omega[k] - 1), 0.02) << "mode " << k + 1;
+    EXPECT_LT(std::abs(mt.omega[k] / mr.omega[k] - 1), 0.02) << "mode " << k + 1;
   }
   EXPECT_GE(checked, 3);  // at least bending 1, 2 and torsion 1 among the first five
 }
@@ -127,24 +129,47 @@ TEST(FemPlateTriangles, CantileverStripTipLoadMatchesBeamTheory) {
   std::printf("triangle strip tip deflection %.6e m, beam theory %.6e m, error %+.3e\n", w, beam, w / beam - 1);
   EXPECT_NEAR(w / beam, 1.0, 3e-3);
 
-  // In-plane: the same strip loaded along y at the tip bends in its plane (Allman membrane).
+}
+
+TEST(FemPlateTriangles, InPlaneBendingConverges) {
+  // The strip of the test above loaded along y at the tip bends in its plane (Allman membrane).
   // Beam theory with the width as depth: delta = P L^3 / (3 E I_z) + P L / (k G A), I_z = h b^3 / 12,
-  // k = 5/6 (slender: L / b = 20, shear adds 0.3 %). Allman's quadratic field with two
-  // cells across the depth is within a few per cent (a constant-strain triangle would be ~3
-  // times too stiff here); the check is 5 %.
-  Eigen::VectorXd fy = Eigen::VectorXd::Zero(sys.dofs.num_free());
-  for (std::size_t i = 0; i < tip.size(); ++i) {
-    Vector6 load = Vector6::Zero();
-    load[1] = p * ((i == 0 || i + 1 == tip.size()) ? 0.25 : 0.5);
-    fy += nodal_load(sys.dofs, tip[i], load);
-  }
-  const Eigen::VectorXd uy = sys.dofs.expand(solve_static(sys, fy));
-  double v = 0;
-  for (int n : tip) v += uy[6 * n + 1] / static_cast<double>(tip.size());
-  const double e = s.material.youngs_modulus, g = s.material.shear_modulus();
-  const double beam_y = p / (3 * e * s.thickness * std::pow(s.width, 3) / 12) + p / (5.0 / 6.0 * g * s.width * s.thickness);
-  std::printf("triangle strip in-plane tip deflection %.6e m, beam theory %.6e m, error %+.3e\n", v, beam_y, v / beam_y - 1);
-  EXPECT_NEAR(v / beam_y, 1.0, 0.05);
+  // k = 5/6 (L / b = 20: shear adds 0.3 %, and the clamp's local effects are of the same order).
+  // Allman's field is not exact in linearly varying bending (the tangential displacement along
+  // the diagonals stays linear), so it converges from the stiff side: the error must fall by at
+  // least 2.5 per halving of the cells (4 for an O(h^2) field) and be under 2 % with 8 cells across.
+  const auto tip = [](int ny) {
+    PlateSpec s;
+    s.length = 1.0;
+    s.width = 0.05;
+    s.thickness = 0.01;
+    s.elements_x = 20 * ny;
+    s.elements_y = ny;
+    s.material = {2.1e11, 0.0, 7850.0};
+    s.clamped = {PlateEdge::XMin};
+    s.triangles = true;
+    const Model m = build_rectangular_plate(s);
+    const AssembledSystem sys = assemble(m, MassKind::Consistent);
+    const auto& edge = m.node_sets.at("x_max");
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(sys.dofs.num_free());
+    for (std::size_t i = 0; i < edge.size(); ++i) {
+      Vector6 load = Vector6::Zero();
+      load[1] = 10.0 * ((i == 0 || i + 1 == edge.size()) ? 0.5 : 1.0) / static_cast<double>(ny);
+      f += nodal_load(sys.dofs, edge[i], load);
+    }
+    const Eigen::VectorXd u = sys.dofs.expand(solve_static(sys, f));
+    double v = 0;
+    for (int n : edge) v += u[6 * n + 1] / static_cast<double>(edge.size());
+    const double e = s.material.youngs_modulus, g = s.material.shear_modulus();
+    const double beam = 10.0 / (3 * e * s.thickness * std::pow(s.width, 3) / 12) + 10.0 / (5.0 / 6.0 * g * s.width * s.thickness);
+    return v / beam - 1;
+  };
+  const double e2 = tip(2), e4 = tip(4), e8 = tip(8);
+  std::printf("in-plane tip deflection error, 2 / 4 / 8 cells across: %+.3f / %+.3f / %+.3f %%\n", 100 * e2, 100 * e4, 100 * e8);
+  EXPECT_LT(e2, 0.0);  // stiff side
+  EXPECT_GT(std::abs(e2) / std::abs(e4), 2.5);
+  EXPECT_GT(std::abs(e4) / std::abs(e8), 2.5);
+  EXPECT_LT(std::abs(e8), 0.02);
 }
 
 // The quickstart plate twisted about its axis by `twist` (rad) over its length: node (x, y, 0)
@@ -160,25 +185,31 @@ Model twisted(int nx, int ny, bool triangles, double twist) {
 }
 
 TEST(FemPlateTriangles, TwistedStripWarpedQuadsConverge) {
-  // 60 degrees of pre-twist over 200 mm: quads warped by up to ~3 degrees at 20 x 6. With the
-  // warping correction the quad frequencies converge under refinement (each doubling at least
-  // halves the distance to the finest quad mesh... measured as the change between successive
-  // meshes) and the quad and triangle meshes converge to the same limit: at 40 x 12 they agree
-  // within 1 % on the first four modes (the flat-facet triangles carry the exact faceted
-  // geometry, so the agreement tests the quads' warped kinematics).
+  // 60 degrees of pre-twist over 200 mm: the quads are warped (up to ~3 degrees each at 20 x 6),
+  // the triangles are flat facets of the same nodes. Reference: CalculiX 2.20, S8R elements on
+  // an 80 x 24 mesh of the same twisted surface (the deck generated from the same mapping,
+  // *FREQUENCY); its 40 x 12 mesh gives 64.168, 282.418, 669.274, 952.653 Hz, within 0.15 %, and
+  // its flat 40 x 12 plate agrees with our converged flat plate to 0.3 % (S8R's own
+  // discretisation and shell-theory differences at this thickness). Checks: the quad frequencies converge under refinement
+  // (successive changes shrink by at least 2; the h^2 rate gives 4), and at 80 x 24 quads and
+  // triangles are within 1 % of CalculiX.
+  constexpr double kCalculix[4] = {64.084, 281.964, 668.941, 951.331};
   ModalOptions o;
   o.count = 4;
   const double twist = M_PI / 3;
   const ModalModel q1 = solve_modes(twisted(20, 6, false, twist), o), q2 = solve_modes(twisted(40, 12, false, twist), o);
   const ModalModel q3 = solve_modes(twisted(80, 24, false, twist), o);
-  const ModalModel t2 = solve_modes(twisted(40, 12, true, twist), o), t3 = solve_modes(twisted(80, 24, true, twist), o);
+  const ModalModel t3 = solve_modes(twisted(80, 24, true, twist), o);
   for (int k = 0; k < 4; ++k) {
     const double d12 = std::abs(q1.omega[k] / q2.omega[k] - 1), d23 = std::abs(q2.omega[k] / q3.omega[k] - 1);
-    std::printf("twisted strip mode %d: quads %.3f / %.3f / %.3f Hz, triangles %.3f / %.3f Hz\n", k + 1,
-                q1.omega[k] / (2 * M_PI), q2.omega[k] / (2 * M_PI), q3.omega[k] / (2 * M_PI), t2.omega[k] / (2 * M_PI),
-                t3.omega[k] / (2 * M_PI));
-    EXPECT_LT(d23, 0.5 * d12 + 1e-4) << "mode " << k + 1;
-    EXPECT_LT(std::abs(q3.omega[k] / t3.omega[k] - 1), 0.01) << "mode " << k + 1;
+    const double fq = q3.omega[k] / (2 * M_PI), ft = t3.omega[k] / (2 * M_PI);
+    std::printf("twisted strip mode %d: quads %.3f / %.3f / %.3f Hz, triangles %.3f Hz (80 x 24), CalculiX %.3f Hz: "
+                "quads %+.3f %%, triangles %+.3f %%\n",
+                k + 1, q1.omega[k] / (2 * M_PI), q2.omega[k] / (2 * M_PI), fq, ft, kCalculix[k], 100 * (fq / kCalculix[k] - 1),
+                100 * (ft / kCalculix[k] - 1));
+    EXPECT_LT(d23, 0.5 * d12) << "mode " << k + 1;
+    EXPECT_LT(std::abs(fq / kCalculix[k] - 1), 0.01) << "mode " << k + 1;
+    EXPECT_LT(std::abs(ft / kCalculix[k] - 1), 0.01) << "mode " << k + 1;
   }
 }
 

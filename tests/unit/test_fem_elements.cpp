@@ -32,7 +32,7 @@ int count_zero_eigenvalues(const Eigen::MatrixXd& k, double relative) {
 
 TEST(FemShellElement, ExactlySixRigidBodyModes) {
   // Distorted quad, thickness/size 0.1 so that all deformation modes are well above round-off:
-  // the smallest elastic eigenvalue (drilling penalty, 1e-3 G h) is ~1e-5 of the largest
+  // the smallest elastic eigenvalue (bending, E h^3 / 12) is ~1e-3 of the largest
   // (membrane, E h), while rigid-body modes sit at ~1e-15 of it. Threshold 1e-10 separates them.
   const Eigen::Matrix3d r = skew_rotation();
   std::array<Vector3, 4> x = {Vector3(0, 0, 0), Vector3(1.1, 0.1, 0), Vector3(0.9, 1.2, 0), Vector3(-0.1, 0.8, 0)};

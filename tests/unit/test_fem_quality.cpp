@@ -151,8 +151,8 @@ TEST(FemQuality, WarpedQuadKeepsSixRigidBodyModes) {
   // plane joined by rigid offsets (the warping correction) keeps rigid motions of the real nodes
   // strain-free. Without the offsets a rigid rotation about an in-plane axis would move the
   // projected nodes non-rigidly (by z_i theta), and the element would show fewer than six zero
-  // eigenvalues. Same thresholds as the flat-element test: rigid modes at round-off, the
-  // smallest elastic one ~1e-5 of the largest.
+  // eigenvalues. Same thresholds as the flat-element test: rigid modes at round-off (~1e-15 of
+  // the largest), the smallest elastic one (bending) ~1e-3 of it.
   const std::array<Vector3, 4> x = {Vector3(0, 0, 0.05), Vector3(1, 0, -0.05), Vector3(1.1, 1, 0.05), Vector3(0, 0.9, -0.05)};
   EXPECT_GT(assess_quad(x).warp_deg, 5.0);
   const Matrix24 k = shell_stiffness(x, 0.1, {2.1e11, 0.3, 7850.0});

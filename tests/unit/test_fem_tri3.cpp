@@ -11,6 +11,10 @@
 
 #include "pdamp/core/error.hpp"
 #include "pdamp/fem/assembly.hpp"
+#include "pdamp/fem/builders.hpp"
+#include "pdamp/fem/locate.hpp"
+#include "pdamp/fem/modal_solver.hpp"
+#include "pdamp/io/mode_files.hpp"
 #include "pdamp/fem/mass_lumping.hpp"
 #include "pdamp/fem/shell_tri3.hpp"
 
@@ -158,6 +162,53 @@ TEST(FemTriShellElement, BendingPatchTest) {
     return f;
   };
   EXPECT_GT(patch_error(Eigen::Matrix3d::Identity(), 0.001, cubic), 1e-4);
+}
+
+TEST(FemTriShellElement, LocateOnTrianglesGivesBarycentricWeights) {
+  // Plate 0.2 x 0.06 in 10 x 3 cells of two triangles. A point 1 mm above the mid-surface maps
+  // to its vertical foot, with linear (barycentric) weights that sum to one and interpolate the
+  // foot exactly; a point beyond the edge maps to the nearest point of the edge, weights in [0, 1].
+  PlateSpec s;
+  s.elements_x = 10;
+  s.elements_y = 3;
+  s.triangles = true;
+  const Model m = build_rectangular_plate(s);
+  const Location in = locate(m, Vector3(0.063, 0.027, 0.001));
+  EXPECT_EQ(in.kind, Location::Kind::Triangle);
+  EXPECT_NEAR(in.distance, 0.001, 1e-12);
+  EXPECT_TRUE(in.inside());
+  ASSERT_EQ(in.nodes.size(), 3u);
+  double sum = 0;
+  Vector3 x = Vector3::Zero();
+  for (std::size_t i = 0; i < 3; ++i) {
+    sum += in.weights[i];
+    EXPECT_GE(in.weights[i], 0.0);
+    x += in.weights[i] * m.nodes[static_cast<std::size_t>(in.nodes[i])];
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+  EXPECT_LT((x - Vector3(0.063, 0.027, 0.0)).norm(), 1e-12);
+  const Location out = locate(m, Vector3(0.1, -0.01, 0.0));
+  EXPECT_NEAR(out.distance, 0.01, 1e-12);
+  EXPECT_NEAR(out.foot.y(), 0.0, 1e-12);
+  EXPECT_FALSE(out.inside());
+  for (double w : out.weights) EXPECT_TRUE(w >= 0 && w <= 1) << w;
+}
+
+TEST(FemTriShellElement, ModeFileWritesTriangleCells) {
+  // VTK cell type 5 (VTK_TRIANGLE) for each of the 2 x 2 cells' two triangles, no quads (9).
+  PlateSpec s;
+  s.elements_x = 2;
+  s.elements_y = 2;
+  s.triangles = true;
+  s.clamped = {PlateEdge::XMin};
+  const Model m = build_rectangular_plate(s);
+  ModalOptions o;
+  o.count = 2;
+  const std::string vtu = pdamp::io::modes_vtu(m, solve_modes(m, o));
+  EXPECT_NE(vtu.find("NumberOfCells=\"8\""), std::string::npos);
+  const auto types = vtu.substr(vtu.find("Name=\"types\""));
+  EXPECT_NE(types.find(" 5\n"), std::string::npos) << types.substr(0, 200);
+  EXPECT_EQ(types.substr(0, types.find("</DataArray>")).find(" 9\n"), std::string::npos);
 }
 
 }  // namespace

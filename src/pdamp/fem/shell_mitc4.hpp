@@ -23,14 +23,23 @@
 // accurate for thin plates (span/thickness up to 1e3 and more) and passes the constant-moment
 // patch test. All terms use 2 x 2 Gauss integration (no spurious zero-energy modes).
 // Drilling: energy 1/2 alpha G h int (theta_z - omega)^2 dA with omega = (v,x - u,y)/2 (Hughes &
-// Brezzi), alpha = kDrillPenalty; rigid rotations about n cost nothing, so an unconstrained
-// element has exactly six zero-energy modes. It is a numerical device, not physics: it changes
-// membrane and bending results by O(alpha).
+// Brezzi), alpha = kDrillPenalty = 1 (gamma = G, Hughes & Brezzi's choice); rigid rotations about
+// n cost nothing, so an unconstrained element has exactly six zero-energy modes. On a flat plate
+// the drilling rotation is decoupled from bending and only stiffens coarse in-plane modes a little
+// (+0.2 % on the 20 x 6 plate's first in-plane mode against alpha = 1e-3). On a non-coplanar mesh
+// (a twisted blade) a node's rotation about one element's normal is part of its neighbours'
+// bending, and a weak penalty leaves it nearly free: with alpha = 1e-3 a strip of 60 degrees
+// pre-twist came out 2.3 % soft in bending against CalculiX and did not approach it under mesh
+// refinement (20 x 6 to 80 x 24); with alpha = 1 it is within 0.3 % (tests/physics/test_fem_plate_tri.cpp).
 //
 // Mass: consistent, rho h int N^T N for u, v, w, rho h^3/12 int N^T N for theta_x, theta_y
-// (rotary inertia of the Mindlin plate), and a small fictitious drilling inertia
+// (rotary inertia of the Mindlin plate), and a fictitious drilling inertia
 // kDrillInertia rho h^3/12 int N^T N which keeps M positive definite with the drilling mode far
-// above the structural ones. Lumped: the HRZ diagonal (mass_lumping.hpp).
+// above the structural ones. kDrillInertia = 10 keeps the drilling stiffness-to-inertia ratio
+// 1.2 G / (rho h^2) (with alpha = 1): larger, its modes would be so far above the structure's
+// that the modal solver's round-off threshold (set from the largest K_ii / M_ii) would swallow
+// the first modes of a thin plate; it is still ~1e-3 of the in-plane rotary inertia of an
+// element's own mass for h / element size = 0.05, so it does not change structural modes. Lumped: the HRZ diagonal (mass_lumping.hpp).
 //
 // References: E. N. Dvorkin, K.-J. Bathe, "A continuum mechanics based four-node shell element
 // for general nonlinear analysis", Eng. Comput. 1 (1984) 77-88; K.-J. Bathe, E. N. Dvorkin, "A
@@ -48,8 +57,8 @@ namespace pdamp::fem {
 using Matrix24 = Eigen::Matrix<double, 24, 24>;
 
 inline constexpr double kShellShearFactor = 5.0 / 6.0;
-inline constexpr double kDrillPenalty = 1.0e-3;
-inline constexpr double kDrillInertia = 1.0e-2;
+inline constexpr double kDrillPenalty = 1.0;
+inline constexpr double kDrillInertia = 10.0;
 
 // Element frame: rows of `rotation` are e1, e2, n (local = rotation * global); `local` holds the
 // in-plane coordinates of the four nodes relative to the centroid.

@@ -84,6 +84,31 @@ DktCoefficients dkt_coefficients(const std::array<Eigen::Vector2d, 3>& p) {
   return r;
 }
 
+// Allman: six-node (u, v) field -> corner (u, v, theta_z). LST node order: corners 0, 1, 2,
+// then mid-sides of (1,2), (2,0), (0,1) (Batoz's numbering, so `quadratic` serves both).
+Eigen::Matrix<double, 12, 9> allman_transform(const std::array<Eigen::Vector2d, 3>& p) {
+  Eigen::Matrix<double, 12, 9> ta = Eigen::Matrix<double, 12, 9>::Zero();
+  for (int i = 0; i < 3; ++i) {
+    ta(2 * i, 3 * i) = 1;
+    ta(2 * i + 1, 3 * i + 1) = 1;
+  }
+  const int mi[3] = {1, 2, 0}, mj[3] = {2, 0, 1};
+  for (int k = 0; k < 3; ++k) {
+    const int a = mi[k], b = mj[k];
+    // L n_out for the counter-clockwise side a -> b.
+    const double lnx = p[static_cast<std::size_t>(b)].y() - p[static_cast<std::size_t>(a)].y();
+    const double lny = -(p[static_cast<std::size_t>(b)].x() - p[static_cast<std::size_t>(a)].x());
+    const int r = 2 * (3 + k);
+    ta(r, 3 * a) = ta(r, 3 * b) = 0.5;
+    ta(r + 1, 3 * a + 1) = ta(r + 1, 3 * b + 1) = 0.5;
+    ta(r, 3 * b + 2) = lnx / 8;
+    ta(r, 3 * a + 2) = -lnx / 8;
+    ta(r + 1, 3 * b + 2) = lny / 8;
+    ta(r + 1, 3 * a + 2) = -lny / 8;
+  }
+  return ta;
+}
+
 // Global nodal DOFs -> local DOFs: the element rotation on each translation and rotation triple.
 Matrix18 rotation_transform(const TriFrame& f) {
   Matrix18 t = Matrix18::Zero();
@@ -123,7 +148,7 @@ Matrix18 tri_shell_stiffness(const std::array<Vector3, 3>& x, double h, const Ma
   dm << 1, nu, 0, nu, 1, 0, 0, 0, 0.5 * (1 - nu);
   const Eigen::Matrix3d d_membrane = dm * (e * h / (1 - nu * nu));
   const Eigen::Matrix3d d_bending = dm * (e * h * h * h / (12 * (1 - nu * nu)));
-  const double d_drill = kDrillPenalty * g * h;
+  const double d_drill = kAllmanDrillPenalty * g * h;
   const double w = f.area / 3.0;
 
   // Natural -> Cartesian derivatives: [d/dx; d/dy] = J^-1 [d/dxi; d/deta], J = [[x21, y21], [x31, y31]].
@@ -131,27 +156,7 @@ Matrix18 tri_shell_stiffness(const std::array<Vector3, 3>& x, double h, const Ma
   j << p[1].x() - p[0].x(), p[1].y() - p[0].y(), p[2].x() - p[0].x(), p[2].y() - p[0].y();
   const Eigen::Matrix2d jinv = j.inverse();
 
-  // Allman: six-node (u, v) field -> corner (u, v, theta_z). LST node order: corners 0, 1, 2,
-  // then mid-sides of (1,2), (2,0), (0,1) (Batoz's numbering, so `quadratic` serves both).
-  Eigen::Matrix<double, 12, 9> ta = Eigen::Matrix<double, 12, 9>::Zero();
-  for (int i = 0; i < 3; ++i) {
-    ta(2 * i, 3 * i) = 1;
-    ta(2 * i + 1, 3 * i + 1) = 1;
-  }
-  const int mi[3] = {1, 2, 0}, mj[3] = {2, 0, 1};
-  for (int k = 0; k < 3; ++k) {
-    const int a = mi[k], b = mj[k];
-    // L n_out for the counter-clockwise side a -> b.
-    const double lnx = p[static_cast<std::size_t>(b)].y() - p[static_cast<std::size_t>(a)].y();
-    const double lny = -(p[static_cast<std::size_t>(b)].x() - p[static_cast<std::size_t>(a)].x());
-    const int r = 2 * (3 + k);
-    ta(r, 3 * a) = ta(r, 3 * b) = 0.5;
-    ta(r + 1, 3 * a + 1) = ta(r + 1, 3 * b + 1) = 0.5;
-    ta(r, 3 * b + 2) = lnx / 8;
-    ta(r, 3 * a + 2) = -lnx / 8;
-    ta(r + 1, 3 * b + 2) = lny / 8;
-    ta(r + 1, 3 * a + 2) = -lny / 8;
-  }
+  const Eigen::Matrix<double, 12, 9> ta = allman_transform(p);
 
   const DktCoefficients dkt = dkt_coefficients(p);
   const int bend[9] = {dof(0, 2), dof(0, 3), dof(0, 4), dof(1, 2), dof(1, 3), dof(1, 4), dof(2, 2), dof(2, 3), dof(2, 4)};
@@ -200,14 +205,36 @@ Matrix18 tri_shell_stiffness(const std::array<Vector3, 3>& x, double h, const Ma
 Matrix18 tri_shell_consistent_mass(const std::array<Vector3, 3>& x, double h, const Material& m) {
   const TriFrame f = tri_frame(x);
   const double rho = m.density;
-  const double factors[6] = {rho * h, rho * h, rho * h, rho * h * h * h / 12, rho * h * h * h / 12,
-                             kDrillInertia * rho * h * h * h / 12};
+  // Bending part: linear shape functions, int N_i N_j dA = A (1 + delta_ij) / 12.
+  const double factors[3] = {rho * h, rho * h * h * h / 12, rho * h * h * h / 12};  // w, theta_x, theta_y
   Matrix18 ml = Matrix18::Zero();
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
       const double nn = f.area * (i == j ? 2.0 : 1.0) / 12.0;
-      for (int c = 0; c < 6; ++c) ml(dof(i, c), dof(j, c)) = factors[c] * nn;
+      for (int c = 0; c < 3; ++c) ml(dof(i, 2 + c), dof(j, 2 + c)) = factors[c] * nn;
+      ml(dof(i, 5), dof(j, 5)) = kAllmanDrillInertia * rho * h * h * h / 12 * nn;
     }
+  // Membrane part: the Allman field, rho h T_a^T M_LST T_a, with the six-node mass in closed form
+  // (A / 180: corner-corner 6 / -1, corner-opposite mid-side -4, adjacent 0, mid-mid 32 / 16).
+  Eigen::Matrix<double, 6, 6> lst;
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b) {
+      const bool ca = a < 3, cb = b < 3;
+      double v = 0;
+      if (ca && cb) v = a == b ? 6 : -1;
+      else if (!ca && !cb) v = a == b ? 32 : 16;
+      else v = (ca ? a : b) == (ca ? b : a) - 3 ? -4 : 0;  // corner i is opposite mid-side 3 + i
+      lst(a, b) = v * f.area / 180.0;
+    }
+  Eigen::Matrix<double, 12, 12> m12 = Eigen::Matrix<double, 12, 12>::Zero();
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b)
+      for (int c = 0; c < 2; ++c) m12(2 * a + c, 2 * b + c) = rho * h * lst(a, b);
+  const Eigen::Matrix<double, 12, 9> ta = allman_transform(f.local);
+  const Eigen::Matrix<double, 9, 9> mm = ta.transpose().lazyProduct(m12.lazyProduct(ta));
+  const int memb[9] = {dof(0, 0), dof(0, 1), dof(0, 5), dof(1, 0), dof(1, 1), dof(1, 5), dof(2, 0), dof(2, 1), dof(2, 5)};
+  for (int r = 0; r < 9; ++r)
+    for (int c = 0; c < 9; ++c) ml(memb[r], memb[c]) += mm(r, c);
   const Matrix18 t = rotation_transform(f);
   Matrix18 mg = t.transpose() * ml * t;
   return 0.5 * (mg + mg.transpose());

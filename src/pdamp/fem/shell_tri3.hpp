@@ -34,14 +34,19 @@
 //   eps = [u,x ; v,y ; u,y + v,x],  N = D_m eps,  D_m = E h / (1 - nu^2) [..];  3-point rule, exact.
 // The field is unchanged by equal theta_z at all nodes, a spurious zero-energy mode that the
 // drilling penalty removes: energy 1/2 alpha G h int (theta_z - omega)^2 dA, omega = (v,x - u,y)/2
-// of the quadratic field, theta_z linear, alpha = kDrillPenalty (as MITC4). A rigid in-plane
+// of the quadratic field, theta_z linear, alpha = kAllmanDrillPenalty = 1e-3. Unlike the MITC4
+// quad, whose drilling rotation has no stiffness but the penalty (there alpha = 1), Allman's
+// theta_z already carries membrane stiffness through the side bending, so the penalty only has to
+// hold the one spurious mode and is kept small so as not to stiffen the membrane. A rigid in-plane
 // rotation (theta_z = omega everywhere) costs nothing, so a free element has exactly six
 // zero-energy modes.
 //
-// Mass: consistent, with linear shape functions on every component: rho h int N^T N for u, v, w,
-// rho h^3/12 int N^T N for theta_x, theta_y (rotary inertia, as MITC4), kDrillInertia times that
-// for theta_z; int N_i N_j dA = A (1 + delta_ij) / 12. Lumped: the HRZ diagonal
-// (mass_lumping.hpp), which here is A/3 of every term per node.
+// Mass: consistent. Membrane: the Allman field's own kinetic energy, rho h T_a^T M_LST T_a (so that
+// theta_z has the inertia of the side bending it causes, and K and M share one field), plus
+// kAllmanDrillInertia rho h^3/12 int N^T N on theta_z for the spurious mode (keeps M positive
+// definite). Bending: linear shape functions, rho h int N^T N for w and rho h^3/12 int N^T N for
+// theta_x, theta_y (rotary inertia, as MITC4), int N_i N_j dA = A (1 + delta_ij) / 12. Lumped:
+// the HRZ diagonal (mass_lumping.hpp), as for the quads.
 //
 // References: J.-L. Batoz, K.-J. Bathe, L.-W. Ho, "A study of three-node triangular plate bending
 // elements", IJNME 15 (1980) 1771-1812; D. J. Allman, "A compatible triangular element including
@@ -57,6 +62,9 @@
 namespace pdamp::fem {
 
 using Matrix18 = Eigen::Matrix<double, 18, 18>;
+
+inline constexpr double kAllmanDrillPenalty = 1.0e-3;
+inline constexpr double kAllmanDrillInertia = 1.0e-2;  // same penalty / inertia ratio as MITC4's drilling
 
 // Rows of `rotation` are e1, e2, n (local = rotation * global); `local` the in-plane coordinates
 // of the three nodes relative to the centroid.
