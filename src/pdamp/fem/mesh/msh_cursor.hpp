@@ -1,0 +1,59 @@
+#pragma once
+// A read position in a Gmsh .msh file, for gmsh_reader.cpp: whitespace-separated ASCII tokens
+// (with the line number of each, for messages) and little-endian binary values (with their byte
+// offset). Every read is bounds-checked; a failed read is an InputError
+// "file:line N: $Section: ..." or "file: byte N: $Section: ...".
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+
+namespace pdamp::fem::mesh {
+
+class MshCursor {
+ public:
+  MshCursor(std::string_view data, std::string file) : data_(data), file_(std::move(file)) {}
+
+  // The section being read ("Nodes"), for messages.
+  void set_section(std::string_view name) { section_ = name; }
+  // From now on values are read as binary (after the binary $MeshFormat line).
+  void set_binary(bool binary, int size_t_bytes) {
+    binary_ = binary;
+    size_bytes_ = size_t_bytes;
+  }
+  bool binary() const { return binary_; }
+
+  // True when only whitespace is left.
+  bool at_end();
+  // The next ASCII token (never empty; an error at the end of the data).
+  std::string_view token(std::string_view what);
+  // Consumes the rest of the current line, newline included.
+  void rest_of_line();
+  // A double-quoted string on the current line (a physical group's name).
+  std::string quoted(std::string_view what);
+  // Moves past the next occurrence of `text` (skipping a section it does not read); false if absent.
+  bool skip_past(std::string_view text);
+
+  // A value in the file's encoding: ASCII token or binary (int: 4 bytes, size: size_t bytes).
+  long long integer(std::string_view what);
+  std::uint64_t size(std::string_view what);
+  double real(std::string_view what);
+  // A raw 4-byte binary int (the endianness probe of $MeshFormat).
+  std::int32_t binary_int(std::string_view what);
+
+  [[noreturn]] void fail(std::string_view message) const;
+
+ private:
+  const char* need(std::size_t bytes, std::string_view what);
+  std::string where() const;
+
+  std::string_view data_;
+  std::string file_;
+  std::string section_;
+  std::size_t pos_ = 0;
+  std::size_t mark_ = 0;  // start of the value being read, for messages
+  bool binary_ = false;
+  int size_bytes_ = 8;
+};
+
+}  // namespace pdamp::fem::mesh
