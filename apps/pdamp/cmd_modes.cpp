@@ -22,11 +22,14 @@ Action add_modes_command(CLI::App& app) {
   cmd->add_option("-o,--output", *output, "Output folder (default: run.output of the case)");
   return [file, output] {
     const config::StructureCase c = config::read_structure_file(*file);
-    if (c.structure.kind == "prescribed")
-      throw InputError(fmt::format("{}: structure.kind = \"prescribed\" has no modes; use plate, beam or sdof", *file));
+    if (c.structure.kind == config::StructureKind::Prescribed)
+      throw InputError(fmt::format("{}: structure.kind = \"prescribed\" has no modes; use plate, beam, sdof or mesh", *file));
     const fem::BuiltStructure s = fem::build_structure(c.structure);
     const fem::ModalModel modes = fem::solve_modes(s.model, s.options);
     const auto classes = fem::classify_modes(s.model, modes);
+    fmt::print("structure: {}\n", s.source);
+    for (const auto& w : s.warnings) fmt::print("  warning: {}\n", w);
+    for (const auto& line : s.summary) fmt::print("  {}\n", line);
     for (const auto& note : s.notes) fmt::print("{}\n", note);
     fmt::print("{}: {} nodes, {} free DOFs, total mass {:.6g} kg\n", *file, s.model.num_nodes(), modes.free_dofs,
                fem::total_mass(s.model, s.options.mass));

@@ -48,7 +48,7 @@ std::string error_of(const std::string& text) {
 
 TEST(FemConfig, PlateCaseBuildsAndSolves) {
   const auto c = config::read_structure_text(kPlate, "case.toml");
-  EXPECT_EQ(c.structure.kind, "plate");
+  EXPECT_EQ(c.structure.kind, config::StructureKind::Plate);
   EXPECT_EQ(c.run.output, "out");
   const auto s = fem::build_structure(c.structure);
   EXPECT_EQ(s.model.num_nodes(), 11 * 4);

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pdamp/core/vec3.hpp"
@@ -35,7 +36,13 @@ struct PrescribedMotionConfig {
   std::vector<MotionTerm> extra_terms;  // added to the drive at every point of the sweep
 };
 
-// [structure] kind = "plate" | "beam" | "sdof": a finite-element model reduced to its modes.
+// What carries the dampers: structure.kind. A new structure source is one entry here, one in the
+// schema's choices (structure_section.cpp) and one builder or reader that fem::build_structure
+// dispatches to.
+enum class StructureKind { Prescribed, Plate, Beam, Sdof, Mesh };
+std::string_view structure_kind_name(StructureKind kind);
+
+// [structure] kind = "plate" | "beam" | "sdof" | "mesh": a finite-element model reduced to its modes.
 // `origin` strings are "file:line: key" of the table they came from, for messages about
 // problems found when the model is built (a point mass off the structure, ...).
 struct FeMaterialConfig {
@@ -50,21 +57,44 @@ struct PlateConfig {
   double thickness = 0.0;  // m
   int elements_x = 20;
   int elements_y = 6;
-  std::string clamped_edge = "x_min";  // x_min | x_max | y_min | y_max | none
+  enum class Edge { XMin, XMax, YMin, YMax, None } clamped_edge = Edge::XMin;
   Vec3 origin{0, 0, 0};
+};
+
+// A beam cross-section (kind = "beam", and the beam groups of a mesh).
+struct BeamSectionConfig {
+  enum class Shape { Rectangle, Circle } shape = Shape::Rectangle;
+  double width = 0.0, height = 0.0;   // rectangle, along local y and z, m
+  double diameter = 0.0;              // circle, m
+  enum class Theory { EulerBernoulli, Timoshenko } theory = Theory::EulerBernoulli;
+  Vec3 orientation{0, 0, 1};          // local z (height direction)
 };
 
 struct BeamConfig {
   double length = 0.0;  // m
   int elements = 20;
-  std::string section = "rectangle";  // rectangle | circle
-  double width = 0.0, height = 0.0;   // rectangle, along local y and z, m
-  double diameter = 0.0;              // circle, m
-  std::string theory = "euler_bernoulli";  // euler_bernoulli | timoshenko
+  BeamSectionConfig section;
   Vec3 start{0, 0, 0};
   Vec3 direction{1, 0, 0};
-  Vec3 orientation{0, 0, 1};          // local z (height direction)
-  std::string clamped_end = "start";  // start | end | both | none
+  enum class End { Start, End, Both, None } clamped_end = End::Start;
+};
+
+// [structure.mesh]: a finite-element mesh read from a file (kind = "mesh").
+struct MeshGroupConfig {
+  std::string name;  // physical group (Gmsh) or property set (Nastran) the values apply to
+  std::optional<double> thickness;  // m: the group's surfaces are shells
+  std::optional<FeMaterialConfig> material;  // absent: [structure.material]
+  std::optional<BeamSectionConfig> beam;     // the group's lines are beams
+  std::string origin;
+};
+
+struct MeshConfig {
+  std::string file;  // as written in the case file
+  std::string path;  // resolved against the case file's folder
+  enum class Format { Nastran, Gmsh } format = Format::Gmsh;
+  enum class Units { SI, MmTonneSecond } units = Units::SI;
+  std::vector<MeshGroupConfig> groups;
+  std::string origin;  // "file:line: structure.mesh.file"
 };
 
 struct SdofConfig {
@@ -94,6 +124,8 @@ struct FeSpringConfig {
 struct FeClampConfig {
   std::optional<std::string> node_set;
   std::optional<Vec3> box_min, box_max;  // all nodes inside the box
+  std::optional<Vec3> sphere_center;     // all nodes within sphere_radius of the centre
+  double sphere_radius = 0.0;
   std::string origin;
 };
 
@@ -101,8 +133,8 @@ struct FeModalConfig {
   int count = 10;
   bool lumped_mass = false;
   std::string count_origin;
-  // Damping: "modal" uses ratio / ratios, "rayleigh" alpha / beta.
-  std::string damping_kind = "modal";
+  // Damping: modal uses ratio / ratios, Rayleigh alpha / beta.
+  enum class Damping { Modal, Rayleigh } damping_kind = Damping::Modal;
   double damping_ratio = 0.0;
   std::vector<double> damping_ratios;
   double rayleigh_alpha = 0.0;  // 1/s
@@ -114,6 +146,7 @@ struct FeModelConfig {
   PlateConfig plate;
   BeamConfig beam;
   SdofConfig sdof;
+  MeshConfig mesh;
   std::vector<FePointMassConfig> point_masses;
   std::vector<FeSpringConfig> springs;
   std::vector<FeClampConfig> clamps;
@@ -121,9 +154,9 @@ struct FeModelConfig {
 };
 
 struct StructureConfig {
-  std::string kind = "prescribed";
+  StructureKind kind = StructureKind::Prescribed;
   PrescribedMotionConfig prescribed;
-  FeModelConfig fe;  // kinds plate, beam, sdof
+  FeModelConfig fe;  // kinds plate, beam, sdof, mesh
 };
 
 struct CavityConfig {
@@ -170,6 +203,7 @@ struct WallMaterialConfig {
 // How a cavity is fixed to a finite-element structure (ignored for a prescribed structure).
 struct AttachmentConfig {
   std::optional<Vec3> point;     // m; absent: the cavity centre
+  std::optional<std::string> node_set;  // instead of point/region: the mean motion of a named node set
   double region_radius = 0.0;    // m; 0: rigid link to the nearest node, > 0: mean of the nodes within
   double mass = 0.0;             // empty cavity, kg (a point mass of the structure at the cavity centre)
   Vec3 rotary_inertia{0, 0, 0};  // kg m^2 about the cavity centre, global axes
@@ -213,6 +247,7 @@ struct OutputConfig {
 struct ExcitationConfig {
   enum class Kind { Force, Base } kind = Kind::Force;
   Vec3 point{0, 0, 0};             // force: where it acts, m
+  std::optional<std::string> node_set;  // force: instead of `point`, shared equally by the set's nodes
   Vec3 direction{0, 0, 1};         // unit
   std::vector<double> amplitudes;  // N (force) or m/s^2 (base acceleration); a list is a study axis
   std::string origin;
@@ -234,6 +269,7 @@ struct SweepConfig {
 struct ResponsePointConfig {
   std::string name;
   Vec3 point{0, 0, 0};
+  std::optional<std::string> node_set;  // instead of `point`: the mean motion of the set's nodes
   Vec3 direction{0, 0, 1};
   std::string origin;
 };
@@ -259,7 +295,7 @@ struct CaseConfig {
   StudyConfig study;
   std::string resolved_toml;  // every value used, defaults included
 
-  bool coupled() const { return structure.kind != "prescribed"; }
+  bool coupled() const { return structure.kind != StructureKind::Prescribed; }
 };
 
 // Reads and validates a case file; throws InputError with one clear line on any problem.

@@ -13,12 +13,15 @@ namespace {
 // The parameters a study may vary, in documentation order.
 constexpr KeySpec kCoupledKeys[] = {
     {.path = "excitation", .type = ValueType::Table, .default_toml = "-",
-     .doc = "The harmonic drive of a finite-element structure (required for plate, beam, sdof)."},
+     .doc = "The harmonic drive of a finite-element structure (required for plate, beam, sdof, mesh)."},
     {.path = "excitation.kind", .type = ValueType::String, .default_toml = "\"force\"", .choices = "force|base",
      .doc = "`force`: F sin(2 pi f t) at `point` along `direction`; `base`: the supports (clamps, springs) "
             "move with acceleration a sin(2 pi f t) along `direction`."},
     {.path = "excitation.point", .type = ValueType::Vec3, .unit = "m", .default_toml = "-",
-     .doc = "Where the force acts (required for a force); must lie in the material."},
+     .doc = "Where the force acts (a force needs this or `node_set`); must lie in the material."},
+    {.path = "excitation.node_set", .type = ValueType::String, .default_toml = "-",
+     .doc = "Instead of `point`: the force is shared equally by the nodes of this named set (a physical point "
+            "of a mesh names one node)."},
     {.path = "excitation.direction", .type = ValueType::Vec3, .unit = "1", .default_toml = "[0, 0, 1]",
      .doc = "Direction of the force or of the base motion (normalised)."},
     {.path = "excitation.amplitude", .type = ValueType::RealList, .unit = "N or m/s^2", .default_toml = "",
@@ -56,8 +59,10 @@ constexpr KeySpec kCoupledKeys[] = {
     {.path = "response", .type = ValueType::TableArray, .default_toml = "-",
      .doc = "Response points (at least one for a finite-element structure); the first one defines the peak."},
     {.path = "response.name", .type = ValueType::String, .default_toml = "-", .doc = "Name in the tables (default: r<i>)."},
-    {.path = "response.point", .type = ValueType::Vec3, .unit = "m", .default_toml = "",
-     .doc = "Where the response is measured; must lie in the material."},
+    {.path = "response.point", .type = ValueType::Vec3, .unit = "m", .default_toml = "-",
+     .doc = "Where the response is measured (give this or `node_set`); must lie in the material."},
+    {.path = "response.node_set", .type = ValueType::String, .default_toml = "-",
+     .doc = "Instead of `point`: the mean motion of the nodes of this named set."},
     {.path = "response.direction", .type = ValueType::Vec3, .unit = "1", .default_toml = "[0, 0, 1]",
      .doc = "Direction of the measured motion (normalised)."},
     {.path = "study", .type = ValueType::Table, .default_toml = "-",
@@ -113,7 +118,7 @@ void read_coupled(const Section& root, CaseConfig& c) {
   if (!c.coupled()) {
     for (const char* k : {"excitation", "response", "study"})
       if (is_fe_only(root, k))
-        root.fail(k, "belongs to a finite-element structure (structure.kind = plate, beam or sdof); a "
+        root.fail(k, "belongs to a finite-element structure (structure.kind = plate, beam, sdof or mesh); a "
                      "prescribed structure sweeps structure.motion");
     // [sweep] gives a prescribed structure its steady-state rule only; its points are structure.motion.
     const Section w = root.table("sweep");
@@ -134,10 +139,12 @@ void read_coupled(const Section& root, CaseConfig& c) {
   ex.kind = e.string("kind") == "base" ? ExcitationConfig::Kind::Base : ExcitationConfig::Kind::Force;
   ex.direction = unit(e, "direction");
   if (ex.kind == ExcitationConfig::Kind::Force) {
-    if (!e.has("point")) e.fail("point", "a force excitation needs the point where it acts");
-    ex.point = e.vec3("point");
-  } else if (e.has("point")) {
-    e.fail("point", "a base excitation moves all supports; it takes no point");
+    if (e.has("point") == e.has("node_set"))
+      e.fail("point", "a force excitation needs either the `point` where it acts or a `node_set`");
+    if (e.has("point")) ex.point = e.vec3("point");
+    ex.node_set = e.optional_string("node_set");
+  } else if (e.has("point") || e.has("node_set")) {
+    e.fail(e.has("point") ? "point" : "node_set", "a base excitation moves all supports; it takes no point");
   }
   ex.amplitudes = e.real_list("amplitude");
 
@@ -177,7 +184,10 @@ void read_coupled(const Section& root, CaseConfig& c) {
     rp.name = r.optional_string("name").value_or(fmt::format("r{}", i));
     if (rp.name.empty() || rp.name.find_first_of(", \"") != std::string::npos)
       r.fail("name", "must be non-empty, without commas, spaces or quotes");
-    rp.point = r.vec3("point");
+    if (r.has("point") == r.has("node_set")) r.fail("point", "give either `point` or `node_set`");
+    if (r.has("point")) rp.point = r.vec3("point");
+    rp.node_set = r.optional_string("node_set");
+    if (rp.node_set) rp.origin = r.location("node_set");
     rp.direction = unit(r, "direction");
     for (const auto& other : c.responses)
       if (other.name == rp.name) r.fail("name", fmt::format("'{}' is used twice", rp.name));

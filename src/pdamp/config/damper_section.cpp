@@ -34,6 +34,9 @@ constexpr KeySpec kDamperKeys[] = {
      .min = 0.0, .max = 10.0,
      .doc = "0: the cavity moves rigidly with the node nearest to `point`; > 0: with the mean motion of the "
             "nodes within this radius (a bonded patch)."},
+    {.path = "damper.attachment.node_set", .type = ValueType::String, .default_toml = "-",
+     .doc = "Instead of `point` and `region_radius`: the cavity moves with the mean motion of the nodes of this "
+            "named set (a mesh's physical group or SPC set, or a built-in set such as x_max)."},
     {.path = "damper.attachment.mass", .type = ValueType::Real, .unit = "kg", .default_toml = "0.0", .min = 0.0,
      .max = 1.0e6, .doc = "Mass of the empty cavity (housing), added to the structure at the cavity centre."},
     {.path = "damper.attachment.rotary_inertia", .type = ValueType::Vec3, .unit = "kg m^2",
@@ -156,6 +159,10 @@ std::vector<DamperConfig> read_dampers(const Section& root) {
     dc.attachment.origin = a.location("point");
     dc.attachment.point = a.optional_vec3("point");
     dc.attachment.region_radius = a.real("region_radius");
+    dc.attachment.node_set = a.optional_string("node_set");
+    if (dc.attachment.node_set && (a.has("point") || a.has("region_radius")))
+      a.fail("node_set", "give either `node_set` or `point` (and `region_radius`), not both");
+    if (dc.attachment.node_set) dc.attachment.origin = a.location("node_set");
     dc.attachment.mass = a.real("mass");
     dc.attachment.rotary_inertia = a.vec3("rotary_inertia");
 

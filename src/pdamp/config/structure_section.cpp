@@ -1,6 +1,8 @@
 // [structure]: what carries the dampers. kind = "prescribed" drives the cavities with a given
 // rigid-body motion (the isolated-damper study); the finite-element kinds ("plate", "beam",
-// "sdof") describe a model that pdamp::fem builds and reduces to its modes.
+// "sdof", "mesh") describe a model that pdamp::fem builds or reads and reduces to its modes.
+#include <cctype>
+#include <filesystem>
 #include <string>
 
 #include "pdamp/config/sections.hpp"
@@ -15,9 +17,10 @@ constexpr KeySpec kStructureKeys[] = {
     {.path = "structure", .type = ValueType::Table, .default_toml = "",
      .doc = "What carries the dampers."},
     {.path = "structure.kind", .type = ValueType::String, .default_toml = "\"prescribed\"",
-     .choices = "prescribed|plate|beam|sdof",
+     .choices = "prescribed|plate|beam|sdof|mesh",
      .doc = "`prescribed`: the cavities move with the motion below (isolated-damper study); `plate`: a "
-            "rectangular MITC4 shell plate; `beam`: a straight 3-D beam; `sdof`: one mass on a spring."},
+            "rectangular MITC4 shell plate; `beam`: a straight 3-D beam; `sdof`: one mass on a spring; `mesh`: "
+            "a finite-element mesh read from a file ([structure.mesh])."},
     {.path = "structure.motion", .type = ValueType::Table, .default_toml = "-",
      .doc = "The drive of a prescribed structure: x(t) = A sin(2 pi f t) along `direction`; lists "
             "of amplitude (or acceleration) and frequency sweep over their cartesian product."},
@@ -47,7 +50,7 @@ constexpr KeySpec kStructureKeys[] = {
      .min = -10.0, .max = 10.0, .doc = "Phase of the term."},
     // Finite-element kinds.
     {.path = "structure.material", .type = ValueType::Table, .default_toml = "-",
-     .doc = "Elastic material of a plate or beam (default: steel)."},
+     .doc = "Elastic material of a plate or beam, and of the mesh groups that give none (default: steel)."},
     {.path = "structure.material.youngs_modulus", .type = ValueType::Real, .unit = "Pa", .default_toml = "2.1e11",
      .min = 1.0e3, .max = 2.0e12, .doc = "Young's modulus E."},
     {.path = "structure.material.poisson_ratio", .type = ValueType::Real, .unit = "1", .default_toml = "0.3",
@@ -106,14 +109,58 @@ constexpr KeySpec kStructureKeys[] = {
      .doc = "Direction of motion."},
     {.path = "structure.sdof.position", .type = ValueType::Vec3, .unit = "m", .default_toml = "[0, 0, 0]",
      .doc = "Where the mass is."},
+    {.path = "structure.mesh", .type = ValueType::Table, .default_toml = "-",
+     .doc = "A finite-element mesh read from a file (kind = \"mesh\"): shells (quadrangles, triangles), beams, "
+            "springs, point masses, rigid links and constraints as the file defines them, converted to SI."},
+    {.path = "structure.mesh.file", .type = ValueType::String, .default_toml = "",
+     .doc = "The mesh file, relative to the case file's folder (or absolute)."},
+    {.path = "structure.mesh.format", .type = ValueType::String, .default_toml = "-", .choices = "nastran|gmsh",
+     .doc = "File format; default from the extension: .bdf, .dat, .nas, .blk -> `nastran` (bulk data), .msh -> "
+            "`gmsh` (.msh 4.1, ASCII or binary)."},
+    {.path = "structure.mesh.units", .type = ValueType::String, .default_toml = "\"SI\"", .choices = "SI|mm-t-s",
+     .doc = "Units the file is written in: `SI` (m, kg, s, N, Pa) or `mm-t-s` (mm, tonne, s, N, MPa, t/mm^3, as "
+            "most pre-processors write); converted to SI on reading. Values in this case file are always SI."},
+    {.path = "structure.mesh.group", .type = ValueType::TableArray, .default_toml = "-",
+     .doc = "Properties per physical group (Gmsh, which carries none): a `thickness` makes the group's triangles "
+            "and quadrangles shells, a beam `section` makes its lines beams; lines of a group without a section "
+            "only name nodes (a clamped edge)."},
+    {.path = "structure.mesh.group.name", .type = ValueType::String, .default_toml = "",
+     .doc = "Name of the physical group."},
+    {.path = "structure.mesh.group.thickness", .type = ValueType::Real, .unit = "m", .default_toml = "-", .min = 0.0,
+     .max = 10.0, .min_exclusive = true, .doc = "Shell thickness of the group's surfaces."},
+    {.path = "structure.mesh.group.material", .type = ValueType::Table, .default_toml = "-",
+     .doc = "Material of the group; default: [structure.material]."},
+    {.path = "structure.mesh.group.material.youngs_modulus", .type = ValueType::Real, .unit = "Pa",
+     .default_toml = "-", .min = 1.0e3, .max = 2.0e12, .doc = "Young's modulus E (default: structure.material's)."},
+    {.path = "structure.mesh.group.material.poisson_ratio", .type = ValueType::Real, .unit = "1", .default_toml = "-",
+     .min = 0.0, .max = 0.5, .max_exclusive = true, .doc = "Poisson ratio nu (default: structure.material's)."},
+    {.path = "structure.mesh.group.material.density", .type = ValueType::Real, .unit = "kg/m^3", .default_toml = "-",
+     .min = 0.0, .max = 1.0e5, .min_exclusive = true, .doc = "Density rho (default: structure.material's)."},
+    {.path = "structure.mesh.group.section", .type = ValueType::String, .default_toml = "-",
+     .choices = "rectangle|circle", .doc = "Beam cross-section of the group's lines (as structure.beam.section)."},
+    {.path = "structure.mesh.group.width", .type = ValueType::Real, .unit = "m", .default_toml = "-", .min = 0.0,
+     .max = 100.0, .min_exclusive = true, .doc = "Rectangle: side along the local y axis."},
+    {.path = "structure.mesh.group.height", .type = ValueType::Real, .unit = "m", .default_toml = "-", .min = 0.0,
+     .max = 100.0, .min_exclusive = true, .doc = "Rectangle: side along the local z axis = `orientation`."},
+    {.path = "structure.mesh.group.diameter", .type = ValueType::Real, .unit = "m", .default_toml = "-", .min = 0.0,
+     .max = 100.0, .min_exclusive = true, .doc = "Circle: diameter."},
+    {.path = "structure.mesh.group.theory", .type = ValueType::String, .default_toml = "\"euler_bernoulli\"",
+     .choices = "euler_bernoulli|timoshenko", .doc = "Beam theory of the group's beams."},
+    {.path = "structure.mesh.group.orientation", .type = ValueType::Vec3, .unit = "1", .default_toml = "[0, 0, 1]",
+     .doc = "Local z axis of the section; must not be parallel to any of the group's lines."},
     {.path = "structure.clamp", .type = ValueType::TableArray, .default_toml = "-",
-     .doc = "Further clamps (all six DOFs fixed): the nodes of a named set or of a box."},
+     .doc = "Further clamps (all six DOFs fixed): the nodes of a named set, of a box or of a sphere."},
     {.path = "structure.clamp.node_set", .type = ValueType::String, .default_toml = "-",
-     .doc = "Named node set: plate x_min | x_max | y_min | y_max | all, beam start | end | all."},
+     .doc = "Named node set: plate x_min | x_max | y_min | y_max | all, beam start | end | all; a mesh: "
+            "its physical group names (Gmsh), spc<id> (Nastran SPC/SPC1 set id) and all."},
     {.path = "structure.clamp.box_min", .type = ValueType::Vec3, .unit = "m", .default_toml = "-",
      .doc = "Lower corner of a box; every node inside [box_min, box_max] is clamped."},
     {.path = "structure.clamp.box_max", .type = ValueType::Vec3, .unit = "m", .default_toml = "-",
      .doc = "Upper corner of the box."},
+    {.path = "structure.clamp.sphere_center", .type = ValueType::Vec3, .unit = "m", .default_toml = "-",
+     .doc = "Centre of a sphere; every node within `sphere_radius` of it is clamped."},
+    {.path = "structure.clamp.sphere_radius", .type = ValueType::Real, .unit = "m", .default_toml = "-", .min = 0.0,
+     .max = 100.0, .min_exclusive = true, .doc = "Radius of the sphere (required with `sphere_center`)."},
     {.path = "structure.point_mass", .type = ValueType::TableArray, .default_toml = "-",
      .doc = "Point masses (an empty cavity, a sensor, a bolt) on the structure."},
     {.path = "structure.point_mass.position", .type = ValueType::Vec3, .unit = "m", .default_toml = "",
@@ -159,46 +206,136 @@ constexpr KeySpec kStructureKeys[] = {
 };
 
 
+constexpr std::pair<std::string_view, StructureKind> kKinds[] = {{"prescribed", StructureKind::Prescribed},
+                                                                  {"plate", StructureKind::Plate},
+                                                                  {"beam", StructureKind::Beam},
+                                                                  {"sdof", StructureKind::Sdof},
+                                                                  {"mesh", StructureKind::Mesh}};
+using Shape = BeamSectionConfig::Shape;
+using Theory = BeamSectionConfig::Theory;
+constexpr std::pair<std::string_view, Shape> kShapes[] = {{"rectangle", Shape::Rectangle}, {"circle", Shape::Circle}};
+constexpr std::pair<std::string_view, Theory> kTheories[] = {{"euler_bernoulli", Theory::EulerBernoulli},
+                                                             {"timoshenko", Theory::Timoshenko}};
+constexpr std::pair<std::string_view, PlateConfig::Edge> kEdges[] = {
+    {"x_min", PlateConfig::Edge::XMin}, {"x_max", PlateConfig::Edge::XMax}, {"y_min", PlateConfig::Edge::YMin},
+    {"y_max", PlateConfig::Edge::YMax}, {"none", PlateConfig::Edge::None}};
+constexpr std::pair<std::string_view, BeamConfig::End> kEnds[] = {{"start", BeamConfig::End::Start},
+                                                                 {"end", BeamConfig::End::End},
+                                                                 {"both", BeamConfig::End::Both},
+                                                                 {"none", BeamConfig::End::None}};
+constexpr std::pair<std::string_view, FeModalConfig::Damping> kDampings[] = {
+    {"modal", FeModalConfig::Damping::Modal}, {"rayleigh", FeModalConfig::Damping::Rayleigh}};
+constexpr std::pair<std::string_view, MeshConfig::Format> kFormats[] = {{"nastran", MeshConfig::Format::Nastran},
+                                                                       {"gmsh", MeshConfig::Format::Gmsh}};
+constexpr std::pair<std::string_view, MeshConfig::Format> kExtensions[] = {
+    {".bdf", MeshConfig::Format::Nastran}, {".dat", MeshConfig::Format::Nastran}, {".nas", MeshConfig::Format::Nastran},
+    {".blk", MeshConfig::Format::Nastran}, {".msh", MeshConfig::Format::Gmsh}};
+constexpr std::pair<std::string_view, MeshConfig::Units> kUnits[] = {{"SI", MeshConfig::Units::SI},
+                                                                    {"mm-t-s", MeshConfig::Units::MmTonneSecond}};
+
+// The dimensions of a rectangle or circle section (`shape` read by the caller), theory and
+// orientation: shared by kind = "beam" and the beam groups of a mesh.
+void read_section_dims(const Section& b, BeamSectionConfig& c) {
+  if (c.shape == Shape::Rectangle) {
+    if (!b.has("width") || !b.has("height")) b.fail("section", "a rectangle needs `width` and `height`");
+    if (b.has("diameter")) b.fail("diameter", "is for section = \"circle\"");
+    c.width = *b.optional_real("width");
+    c.height = *b.optional_real("height");
+  } else {
+    if (!b.has("diameter")) b.fail("section", "a circle needs `diameter`");
+    if (b.has("width") || b.has("height")) b.fail(b.has("width") ? "width" : "height", "is for section = \"rectangle\"");
+    c.diameter = *b.optional_real("diameter");
+  }
+  c.theory = choice(b, "theory", kTheories);
+  c.orientation = b.vec3("orientation");
+  if (norm(c.orientation) == 0.0) b.fail("orientation", "must not be the zero vector");
+}
+
+void read_mesh(const Section& s, const FeMaterialConfig& material, MeshConfig& c) {
+  const Section m = s.table("mesh");
+  c.origin = m.location("file");
+  c.file = m.string("file");
+  if (c.file.empty()) m.fail("file", "must name the mesh file");
+  std::filesystem::path path(c.file);
+  if (path.is_relative()) path = std::filesystem::path(m.file()).parent_path() / path;
+  c.path = path.lexically_normal().string();
+  if (m.has("format")) {
+    c.format = choice(m, "format", kFormats);
+  } else {
+    std::string ext = path.extension().string();
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    bool found = false;
+    for (const auto& [e, f] : kExtensions)
+      if (e == ext) c.format = f, found = true;
+    if (!found)
+      m.fail("file", fmt::format("the extension '{}' names no format: give `format` (nastran | gmsh) or use .bdf, .dat, "
+                                 ".nas, .blk (nastran) or .msh (gmsh)", ext));
+  }
+  c.units = choice(m, "units", kUnits);
+  for (const Section& g : m.table_array("group")) {
+    MeshGroupConfig mg;
+    mg.origin = g.location("name");
+    mg.name = g.string("name");
+    if (mg.name.empty()) g.fail("name", "must name a physical group");
+    for (const auto& other : c.groups)
+      if (other.name == mg.name) g.fail("name", fmt::format("group '{}' is given twice (also at {})", mg.name, other.origin));
+    mg.thickness = g.optional_real("thickness");
+    if (g.has("material")) {
+      const Section gm = g.table("material");
+      mg.material = FeMaterialConfig{gm.optional_real("youngs_modulus").value_or(material.youngs_modulus),
+                                     gm.optional_real("poisson_ratio").value_or(material.poisson_ratio),
+                                     gm.optional_real("density").value_or(material.density)};
+    }
+    if (g.has("section")) {
+      BeamSectionConfig b;
+      b.shape = choice(g, "section", kShapes);
+      read_section_dims(g, b);
+      mg.beam = b;
+    } else {
+      for (const char* k : {"width", "height", "diameter", "theory", "orientation"})
+        if (g.has(k)) g.fail(k, "belongs to a beam section: give `section` (rectangle | circle) too");
+    }
+    if (!mg.thickness && !mg.beam)
+      g.fail("name", "a group gives a `thickness` (shells) or a beam `section` (beams), or both");
+    if (c.format == MeshConfig::Format::Nastran)
+      g.fail("name", "groups are for Gmsh meshes; a Nastran file carries its own properties (PSHELL, PBAR, MAT1, ...)");
+    c.groups.push_back(mg);
+  }
+}
+
 void read_fe(const Section& s, StructureConfig& out) {
   FeModelConfig& fe = out.fe;
   const Section mat = s.table("material");
   fe.material = {mat.real("youngs_modulus"), mat.real("poisson_ratio"), mat.real("density")};
-  for (const char* k : {"plate", "beam", "sdof"})
-    if (s.has(k) && out.kind != k) s.fail(k, fmt::format("is read only when kind = \"{}\" (kind is \"{}\")", k, out.kind));
-  if (!s.has(out.kind)) s.fail(out.kind, fmt::format("kind = \"{}\" needs a [structure.{}] table", out.kind, out.kind));
-  if (out.kind == "plate") {
+  const std::string kind(structure_kind_name(out.kind));
+  for (const char* k : {"plate", "beam", "sdof", "mesh"})
+    if (s.has(k) && kind != k) s.fail(k, fmt::format("is read only when kind = \"{}\" (kind is \"{}\")", k, kind));
+  if (!s.has(kind)) s.fail(kind, fmt::format("kind = \"{}\" needs a [structure.{}] table", kind, kind));
+  if (out.kind == StructureKind::Plate) {
     const Section p = s.table("plate");
     fe.plate.length = p.real("length");
     fe.plate.width = p.real("width");
     fe.plate.thickness = p.real("thickness");
     fe.plate.elements_x = static_cast<int>(p.integer("elements_x"));
     fe.plate.elements_y = static_cast<int>(p.integer("elements_y"));
-    fe.plate.clamped_edge = p.string("clamped_edge");
+    fe.plate.clamped_edge = choice(p, "clamped_edge", kEdges);
     fe.plate.origin = p.vec3("origin");
-  } else if (out.kind == "beam") {
+  } else if (out.kind == StructureKind::Beam) {
     const Section b = s.table("beam");
     BeamConfig& c = fe.beam;
     c.length = b.real("length");
     c.elements = static_cast<int>(b.integer("elements"));
-    c.section = b.string("section");
-    if (c.section == "rectangle") {
-      if (!b.has("width") || !b.has("height")) b.fail("section", "a rectangle needs `width` and `height`");
-      if (b.has("diameter")) b.fail("diameter", "is for section = \"circle\"");
-      c.width = *b.optional_real("width");
-      c.height = *b.optional_real("height");
-    } else {
-      if (!b.has("diameter")) b.fail("section", "a circle needs `diameter`");
-      if (b.has("width") || b.has("height")) b.fail(b.has("width") ? "width" : "height", "is for section = \"rectangle\"");
-      c.diameter = *b.optional_real("diameter");
-    }
-    c.theory = b.string("theory");
+    c.section.shape = choice(b, "section", kShapes);
+    read_section_dims(b, c.section);
     c.start = b.vec3("start");
     c.direction = b.vec3("direction");
     if (norm(c.direction) == 0.0) b.fail("direction", "must not be the zero vector");
-    c.orientation = b.vec3("orientation");
-    if (norm(cross(normalized(c.direction), c.orientation)) < 1e-6 * norm(c.orientation) || norm(c.orientation) == 0.0)
+    const Vec3& o = c.section.orientation;
+    if (norm(cross(normalized(c.direction), o)) < 1e-6 * norm(o))
       b.fail("orientation", "must not be zero or parallel to `direction`");
-    c.clamped_end = b.string("clamped_end");
+    c.clamped_end = choice(b, "clamped_end", kEnds);
+  } else if (out.kind == StructureKind::Mesh) {
+    read_mesh(s, fe.material, fe.mesh);
   } else {
     const Section d = s.table("sdof");
     fe.sdof.mass = d.real("mass");
@@ -213,13 +350,20 @@ void read_fe(const Section& s, StructureConfig& out) {
   }
   for (const Section& c : s.table_array("clamp")) {
     FeClampConfig cl;
-    cl.origin = c.location(c.has("node_set") ? "node_set" : "box_min");
+    cl.origin = c.location(c.has("node_set") ? "node_set" : c.has("sphere_center") ? "sphere_center" : "box_min");
     cl.node_set = c.optional_string("node_set");
     cl.box_min = c.optional_vec3("box_min");
     cl.box_max = c.optional_vec3("box_max");
-    if (cl.node_set.has_value() == (cl.box_min.has_value() || cl.box_max.has_value()))
-      c.fail("give either `node_set` or `box_min` and `box_max`");
-    if (!cl.node_set && !(cl.box_min && cl.box_max)) c.fail("a box needs both `box_min` and `box_max`");
+    cl.sphere_center = c.optional_vec3("sphere_center");
+    const bool box = cl.box_min.has_value() || cl.box_max.has_value();
+    const bool sphere = cl.sphere_center.has_value() || c.has("sphere_radius");
+    if (int(cl.node_set.has_value()) + int(box) + int(sphere) != 1)
+      c.fail("give one of `node_set`, a box (`box_min`, `box_max`) or a sphere (`sphere_center`, `sphere_radius`)");
+    if (box && !(cl.box_min && cl.box_max)) c.fail("a box needs both `box_min` and `box_max`");
+    if (sphere) {
+      if (!cl.sphere_center || !c.has("sphere_radius")) c.fail("a sphere needs both `sphere_center` and `sphere_radius`");
+      cl.sphere_radius = *c.optional_real("sphere_radius");
+    }
     fe.clamps.push_back(cl);
   }
   for (const Section& p : s.table_array("point_mass")) {
@@ -243,13 +387,13 @@ void read_fe(const Section& s, StructureConfig& out) {
   }
   const Section m = s.table("modes");
   // An SDOF model has one mode: asking for the default ten would only be an error.
-  fe.modes.count = out.kind == "sdof" && !m.has("count") ? 1 : static_cast<int>(m.integer("count"));
+  fe.modes.count = out.kind == StructureKind::Sdof && !m.has("count") ? 1 : static_cast<int>(m.integer("count"));
   fe.modes.count_origin = m.location("count");
   fe.modes.lumped_mass = m.string("mass") == "lumped";
-  if (s.has("damping") || out.kind != "sdof" || !s.table("sdof").has("damping_ratio")) {
+  if (s.has("damping") || out.kind != StructureKind::Sdof || !s.table("sdof").has("damping_ratio")) {
     const Section d = s.table("damping");
-    fe.modes.damping_kind = d.string("kind");
-    if (fe.modes.damping_kind == "modal") {
+    fe.modes.damping_kind = choice(d, "kind", kDampings);
+    if (fe.modes.damping_kind == FeModalConfig::Damping::Modal) {
       if (d.has("alpha") || d.has("beta")) d.fail(d.has("alpha") ? "alpha" : "beta", "is for kind = \"rayleigh\"");
       fe.modes.damping_ratio = d.real("ratio");
       if (const auto r = d.optional_real_list("ratios")) fe.modes.damping_ratios = *r;
@@ -267,11 +411,17 @@ void read_fe(const Section& s, StructureConfig& out) {
 
 std::span<const KeySpec> structure_keys() { return kStructureKeys; }
 
+std::string_view structure_kind_name(StructureKind kind) {
+  for (const auto& [name, k] : kKinds)
+    if (k == kind) return name;
+  return "?";
+}
+
 StructureConfig read_structure(const Section& root) {
   const Section s = root.table("structure");
   StructureConfig out;
-  out.kind = s.string("kind");
-  if (out.kind == "prescribed") {
+  out.kind = choice(s, "kind", kKinds);
+  if (out.kind == StructureKind::Prescribed) {
     if (!s.has("motion")) s.fail("motion", "a prescribed structure needs a motion table {direction, amplitude, frequency}");
     const Section m = s.table("motion");
     auto& p = out.prescribed;
@@ -294,10 +444,11 @@ StructureConfig read_structure(const Section& root) {
       t.phase = e.real("phase");
       p.extra_terms.push_back(t);
     }
-    for (const char* k : {"material", "plate", "beam", "sdof", "clamp", "point_mass", "spring", "modes", "damping"})
-      if (s.has(k)) s.fail(k, "belongs to a finite-element structure (kind = \"plate\", \"beam\" or \"sdof\")");
+    for (const char* k : {"material", "plate", "beam", "sdof", "mesh", "clamp", "point_mass", "spring", "modes", "damping"})
+      if (s.has(k)) s.fail(k, "belongs to a finite-element structure (kind = \"plate\", \"beam\", \"sdof\" or \"mesh\")");
   } else {
-    if (s.has("motion")) s.fail("motion", fmt::format("is read only when kind = \"prescribed\" (kind is \"{}\")", out.kind));
+    if (s.has("motion"))
+      s.fail("motion", fmt::format("is read only when kind = \"prescribed\" (kind is \"{}\")", structure_kind_name(out.kind)));
     read_fe(s, out);
   }
   return out;

@@ -28,12 +28,27 @@ fem::Location locate_in_material(const fem::Model& m, const Vec3& p, const std::
   return loc;
 }
 
+// The nodes of a named set (attachment, force or response by node set).
+const std::vector<int>& named_set(const fem::Model& m, const std::string& name, const std::string& origin) {
+  const auto it = m.node_sets.find(name);
+  if (it == m.node_sets.end()) {
+    std::vector<std::string> names;
+    for (const auto& [k, v] : m.node_sets) names.push_back(k);
+    throw InputError(fmt::format("{}: no node set '{}'; allowed: {}", origin, name, fmt::join(names, " | ")));
+  }
+  if (it->second.empty()) throw InputError(fmt::format("{}: node set '{}' holds no node", origin, name));
+  return it->second;
+}
+
 }  // namespace
 
 CoupledStructure build_coupled_structure(const config::CaseConfig& c, const std::vector<dem::DamperSetup>& dampers) {
   CoupledStructure out;
   fem::BuiltStructure built = fem::build_structure(c.structure);
   out.notes = built.notes;
+  out.source = built.source;
+  out.warnings = built.warnings;
+  out.summary = built.summary;
   fem::Model& model = built.model;
 
   // Cavities: placed in or on the structure; their empty mass is a point mass at the centre.
@@ -50,8 +65,12 @@ CoupledStructure build_coupled_structure(const config::CaseConfig& c, const std:
           "is {:.4g} m from the structure, more than its own extent {:.4g} m plus the half thickness {:.4g} m",
           c.dampers[k].cavity.origin, d.name, d.rest_center.x, d.rest_center.y, d.rest_center.z, centre.distance, reach,
           centre.thickness_allowance));
-    const Vec3 point = a.point ? *a.point : from(centre.foot);
-    attach[k] = locate_in_material(model, point, a.origin, "attachment point");
+    if (a.node_set) {
+      (void)named_set(model, *a.node_set, a.origin);
+    } else {
+      const Vec3 point = a.point ? *a.point : from(centre.foot);
+      attach[k] = locate_in_material(model, point, a.origin, "attachment point");
+    }
     if (a.mass > 0.0 || norm(a.rotary_inertia) > 0.0) {
       const auto rep = fem::add_point_mass(model, v3(d.rest_center), a.mass, v3(a.rotary_inertia),
                                            fem::MassAttachment::NearestNode, centre.distance + 1e-9 + 1e-6 * reach);
@@ -66,7 +85,10 @@ CoupledStructure build_coupled_structure(const config::CaseConfig& c, const std:
     const auto& a = c.dampers[k].attachment;
     AttachedCavity cav;
     std::vector<int> nodes;
-    if (a.region_radius > 0.0) {
+    if (a.node_set) {
+      nodes = named_set(model, *a.node_set, a.origin);
+      cav.description = fmt::format("mean motion of the {} node(s) of set '{}'", nodes.size(), *a.node_set);
+    } else if (a.region_radius > 0.0) {
       nodes = fem::nodes_within(model, attach[k].foot, a.region_radius);
       if (nodes.empty())
         throw InputError(fmt::format("{}: no node within region_radius = {:.4g} m of the attachment point", a.origin,
@@ -96,17 +118,23 @@ CoupledStructure build_coupled_structure(const config::CaseConfig& c, const std:
   if (out.base_excitation) {
     out.unit_load = -(modes.participation.topRows(3).transpose() * v3(ex.direction));
   } else {
-    const fem::Location p = locate_in_material(model, ex.point, ex.origin, "force point");
     fem::Vector6 dir = fem::Vector6::Zero();
     dir.head<3>() = v3(ex.direction);
-    out.unit_load = modes.location_rows(p).transpose() * dir;
+    // A force shared equally by N nodes: Q = sum_i Phi_i^T (F / N) = (mean_i Phi_i)^T F.
+    if (ex.node_set)
+      out.unit_load = modes.average_rows(named_set(model, *ex.node_set, ex.origin)).transpose() * dir;
+    else
+      out.unit_load = modes.location_rows(locate_in_material(model, ex.point, ex.origin, "force point")).transpose() * dir;
   }
   // Response points.
   for (const auto& r : c.responses) {
-    const fem::Location p = locate_in_material(model, r.point, r.origin, "response point");
     fem::Vector6 dir = fem::Vector6::Zero();
     dir.head<3>() = v3(r.direction);
-    out.response_rows.push_back(dir.transpose() * modes.location_rows(p));
+    if (r.node_set)
+      out.response_rows.push_back(dir.transpose() * modes.average_rows(named_set(model, *r.node_set, r.origin)));
+    else
+      out.response_rows.push_back(dir.transpose() *
+                                  modes.location_rows(locate_in_material(model, r.point, r.origin, "response point")));
     out.response_directions.push_back(r.direction);
   }
   out.model = std::move(model);

@@ -38,6 +38,9 @@ struct CoupledStructure {
   fem::Model model;
   fem::ModalModel modes;
   std::vector<std::string> notes;
+  std::string source;                    // see fem::BuiltStructure: origin, units, warnings,
+  std::vector<std::string> warnings;     // mass, centre of gravity and bounding box of the
+  std::vector<std::string> summary;      // structure (before the empty cavities are added)
   std::vector<AttachedCavity> cavities;   // one per damper
   Eigen::VectorXd unit_load;              // Q_ext per unit amplitude (N or m/s^2)
   bool base_excitation = false;

@@ -45,6 +45,9 @@ std::string check_coupled(const config::CaseConfig& c) {
   std::vector<dem::DamperSetup> base_setups;
   for (std::size_t k = 0; k < c.dampers.size(); ++k) base_setups.push_back(dem::make_damper_setup(cases[0].config.dampers[k], k, rng0));
   const coupling::CoupledStructure st = coupling::build_coupled_structure(cases[0].config, base_setups);
+  s += fmt::format("structure: {}\n", st.source);
+  for (const auto& w : st.warnings) s += fmt::format("  warning: {}\n", w);
+  for (const auto& line : st.summary) s += fmt::format("  {}\n", line);
   for (const auto& n : st.notes) s += n + "\n";
   s += fmt::format("structure: {} nodes, {} modes kept:", st.model.num_nodes(), st.num_modes());
   for (int k = 0; k < st.num_modes(); ++k) s += fmt::format(" {:.5g}", st.modes.omega[k] / (2 * 3.14159265358979323846));
@@ -145,7 +148,7 @@ std::string check_case(const config::CaseConfig& c) {
                    "(safe limit {:.4g} s: {}){}\n",
                    ts.rayleigh, ts.contact_duration, ts.max_impact_speed, ts.dt, ts.limit, ts.limiting_rule,
                    ts.safe ? "" : " -- UNSAFE, forced");
-  if (c.structure.kind == "prescribed" && ts.dt > 0) {
+  if (c.structure.kind == config::StructureKind::Prescribed && ts.dt > 0) {
     IsolatedDamperOptions o;
     o.rule = steady_state_rule(c.sweep);
     const std::size_t seeds = fill_seeds(c.run).size(), points = c.structure.prescribed.points().size();

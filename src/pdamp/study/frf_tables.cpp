@@ -165,7 +165,7 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
   j.begin_object();
   j.value("case_file", c.source_file);
   j.value("kind", "frequency_response");
-  j.value("structure", c.structure.kind);
+  j.value("structure", std::string(config::structure_kind_name(c.structure.kind)));
   j.value("excitation", c.excitation.kind == config::ExcitationConfig::Kind::Base ? "base" : "force");
   j.value("sweep_mode", c.sweep.mode == config::SweepConfig::Mode::Independent ? "independent"
                         : c.sweep.mode == config::SweepConfig::Mode::Up       ? "up"
