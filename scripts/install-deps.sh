@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The one list of Debian 12 packages pdamp needs to build, test, plot and benchmark.
-# Usage: sudo scripts/install-deps.sh [--peers]   (--peers adds the DEM/FE peers for comparisons)
+# Usage: sudo scripts/install-deps.sh [--peers]   (--peers adds the DEM/FE peers for comparisons
+# and gmsh, which regenerates the committed meshes of tests/data/gmsh and examples/blade_mesh)
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
@@ -8,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy
 )
-peers=(liggghts calculix-ccx)
+peers=(liggghts calculix-ccx gmsh)
 if [[ "${1:-}" == "--peers" ]]; then packages+=("${peers[@]}"); fi
 missing=()
 for p in "${packages[@]}"; do
