@@ -27,9 +27,15 @@ add_test(NAME smoke.bad_input.missing_file COMMAND bash ${expect} "no_such.toml:
 set_tests_properties(smoke.bad_input.missing_file PROPERTIES LABELS smoke)
 
 # Every example runs, shortened (few cycles, few frequencies), and writes its results.
-file(GLOB examples CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.toml)
+# Examples in a folder of their own (examples/blade_mesh/) are named folder_case.
+file(GLOB examples CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.toml ${CMAKE_SOURCE_DIR}/examples/*/*.toml)
 foreach(example ${examples})
   get_filename_component(name ${example} NAME_WE)
+  get_filename_component(folder ${example} DIRECTORY)
+  if(NOT folder STREQUAL "${CMAKE_SOURCE_DIR}/examples")
+    get_filename_component(folder ${folder} NAME)
+    set(name ${folder}_${name})
+  endif()
   add_test(NAME smoke.example.${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_example_short.sh $<TARGET_FILE:pdamp_cli> ${example}
                    ${CMAKE_CURRENT_BINARY_DIR}/examples/${name})
