@@ -70,3 +70,8 @@ add_test(NAME smoke.check_fill_seeds_coupled
          COMMAND pdamp_cli check ${CMAKE_SOURCE_DIR}/examples/quickstart.toml --set run.fill_seeds=2)
 set_tests_properties(smoke.check_fill_seeds_coupled PROPERTIES LABELS smoke
                      PASS_REGULAR_EXPRESSION "3 case\\(s\\) x 2 fill seed\\(s\\) \\(1, 2\\) = 6 runs")
+
+# Bad input of a mesh structure: the file, its sections, its node sets.
+bad_input(mesh_missing_file "mesh_missing_file.toml:3: structure.mesh.file: .*no_such.msh: cannot open the Gmsh mesh file")
+bad_input(mesh_no_thickness "strip.msh: surface 1 \\(physical group skin\\) has shell elements but no thickness")
+bad_input(mesh_unknown_node_set "mesh_unknown_node_set.toml:22: response\\[0\\].node_set: no node set 'tpi'; allowed: all \\| physical1d7 \\| root \\| skin \\| stiffener \\| tip")
