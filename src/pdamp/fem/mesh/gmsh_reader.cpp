@@ -187,8 +187,8 @@ class Reader {
       const int extra = parametric ? dim : 0;
       for (std::uint64_t t : tags) {
         Vector3 x;
-        for (int k = 0; k < 3; ++k) x[k] = scale_ * cur_.real(fmt::format("a coordinate of node {}", t));
-        for (int k = 0; k < extra; ++k) cur_.real(fmt::format("a parametric coordinate of node {}", t));
+        for (int k = 0; k < 3; ++k) x[k] = scale_ * cur_.real({"a coordinate of node {}", static_cast<long long>(t)});
+        for (int k = 0; k < extra; ++k) cur_.real({"a parametric coordinate of node {}", static_cast<long long>(t)});
         m.nodes.push_back(x);
         m.node_labels.push_back(static_cast<long long>(t));
       }
@@ -273,7 +273,7 @@ class Reader {
         const std::uint64_t etag = cur_.size("an element tag");
         std::array<int, 4> nodes{};
         for (int k = 0; k < nn; ++k) {
-          const std::uint64_t t = cur_.size(fmt::format("a node of element {}", etag));
+          const std::uint64_t t = cur_.size({"a node of element {}", static_cast<long long>(etag)});
           const auto it = node_index_.find(t);
           if (it == node_index_.end())
             cur_.fail(fmt::format("element {} refers to node {}, which $Nodes does not define", etag, t));
