@@ -115,6 +115,17 @@ TEST(MeshConfig, BadInputNamesFileAndKey) {
   EXPECT_NE(e.find("structure.mesh: is read only when kind = \"mesh\""), std::string::npos) << e;
 }
 
+// Triangles are refused until the three-node shell is assembled (they would add nodes without
+// stiffness, which the assembly would then hold fixed).
+TEST(MeshConfig, TrianglesAreRefusedUntilAssembled) {
+  std::string text = replace(kMesh, "strip.msh", "tri.msh");
+  text = replace(text, "name = \"skin\"", "name = \"plate\"");
+  text = replace(text, "node_set = \"root\"", "node_set = \"left\"");
+  const std::string e = error_of(text);
+  EXPECT_NE(e.find("case.toml:6: structure.mesh.file: "), std::string::npos) << e;
+  EXPECT_NE(e.find("triangles; this build assembles quadrangle shells only"), std::string::npos) << e;
+}
+
 // A beam group: the stiffener's lines become beams with the group's rectangle.
 TEST(MeshConfig, BeamGroup) {
   const std::string text = std::string(kMesh) +

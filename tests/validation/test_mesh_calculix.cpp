@@ -19,6 +19,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -83,6 +84,41 @@ TEST(MeshCalculix, PlateModesAgree) {
   spec.elements_y = 12;
   spec.clamped = {PlateEdge::XMin};
   compare_with_ccx(build_rectangular_plate(spec), "plate");
+}
+
+// The helper itself, without ccx: the deck holds every element, material and fixed DOF, and the
+// frequency table of a ccx 2.20 .dat file reads back.
+TEST(MeshCalculix, DeckAndDatFormats) {
+  PlateSpec spec;
+  spec.elements_x = 4;
+  spec.elements_y = 2;
+  spec.clamped = {PlateEdge::XMin};
+  const Model m = build_rectangular_plate(spec);
+  const std::string deck = pdamp::testing::ccx_frequency_deck(m, 3);
+  const auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (auto p = deck.find(what); p != std::string::npos; p = deck.find(what, p + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("*ELEMENT, TYPE=S4"), 1u);
+  const auto a = deck.find("*ELEMENT"), b = deck.find("*SHELL SECTION");
+  ASSERT_LT(a, b);
+  EXPECT_EQ(std::count(deck.begin() + static_cast<std::ptrdiff_t>(a), deck.begin() + static_cast<std::ptrdiff_t>(b), '\n'),
+            1 + 8);  // the header and 4 x 2 elements
+  EXPECT_EQ(count(", 6, 6\n"), 3u);          // rz of the three clamped nodes
+  EXPECT_NE(deck.find("*SHELL SECTION, ELSET=SHELL0, MATERIAL=MAT0\n0.003\n"), std::string::npos) << deck;
+  EXPECT_NE(deck.find("*FREQUENCY\n3\n"), std::string::npos);
+  const std::string dat =
+      "     E I G E N V A L U E   O U T P U T\n\n MODE NO    EIGENVALUE                       FREQUENCY\n"
+      "                                     REAL PART            IMAGINARY PART\n"
+      "                           (RAD/TIME)      (CYCLES/TIME     (RAD/TIME)\n\n"
+      "      1   0.1605146E+06   0.4006428E+03   0.6376386E+02   0.0000000E+00\n"
+      "      2   0.6271712E+07   0.2504339E+04   0.3985781E+03   0.0000000E+00\n\n"
+      "     P A R T I C I P A T I O N   F A C T O R S\n";
+  const auto f = pdamp::testing::parse_ccx_frequencies(dat);
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_DOUBLE_EQ(f[0], 63.76386);
+  EXPECT_DOUBLE_EQ(f[1], 398.5781);
 }
 
 }  // namespace

@@ -54,7 +54,14 @@ mesh::ImportedMesh read_mesh(const config::FeModelConfig& fe) {
         if (g.beam) p.beam = beam_section(*g.beam, p.material.poisson_ratio);
         groups.push_back(p);
       }
-      return with_origin(c.origin, [&] { return mesh::apply_group_properties(mesh::read_gmsh_file(c.path, units), groups); });
+      mesh::ImportedMesh m =
+          with_origin(c.origin, [&] { return mesh::apply_group_properties(mesh::read_gmsh_file(c.path, units), groups); });
+      // Until the three-node shell is assembled, a triangle would add nodes without stiffness.
+      if (!m.model.triangles.empty())
+        throw InputError(fmt::format("{}: {} holds {} triangles; this build assembles quadrangle shells only (mesh "
+                                     "with Recombine, or Mesh.RecombineAll = 1)",
+                                     c.origin, c.path, m.model.triangles.size()));
+      return m;
     }
     case config::MeshConfig::Format::Nastran:
       throw InputError(fmt::format("{}: Nastran bulk data is not read by this build", c.origin));
