@@ -30,6 +30,7 @@ Action add_modes_command(CLI::App& app) {
     fmt::print("structure: {}\n", s.source);
     for (const auto& w : s.warnings) fmt::print("  warning: {}\n", w);
     for (const auto& line : s.summary) fmt::print("  {}\n", line);
+    fmt::print("{}", s.quality);
     for (const auto& note : s.notes) fmt::print("{}\n", note);
     fmt::print("{}: {} nodes, {} free DOFs, total mass {:.6g} kg\n", *file, s.model.num_nodes(), modes.free_dofs,
                fem::total_mass(s.model, s.options.mass));

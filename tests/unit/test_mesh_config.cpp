@@ -115,15 +115,20 @@ TEST(MeshConfig, BadInputNamesFileAndKey) {
   EXPECT_NE(e.find("structure.mesh: is read only when kind = \"mesh\""), std::string::npos) << e;
 }
 
-// Triangles are refused until the three-node shell is assembled (they would add nodes without
-// stiffness, which the assembly would then hold fixed).
-TEST(MeshConfig, TrianglesAreRefusedUntilAssembled) {
+// A triangle mesh (Gmsh) assembles: its mass is rho t A whatever the triangulation, and once
+// clamped along one edge it has no rigid-body mode.
+TEST(MeshConfig, TriangleMeshBuildsAndSolves) {
   std::string text = replace(kMesh, "strip.msh", "tri.msh");
   text = replace(text, "name = \"skin\"", "name = \"plate\"");
   text = replace(text, "node_set = \"root\"", "node_set = \"left\"");
-  const std::string e = error_of(text);
-  EXPECT_NE(e.find("case.toml:6: structure.mesh.file: "), std::string::npos) << e;
-  EXPECT_NE(e.find("triangles; this build assembles quadrangle shells only"), std::string::npos) << e;
+  const auto s = fem::build_structure(config::read_structure_text(text, kCase).structure);
+  EXPECT_GT(s.model.triangles.size(), 4u);
+  EXPECT_TRUE(s.model.shells.empty());
+  EXPECT_NEAR(fem::total_mass(s.model), 2700.0 * 0.1 * 0.05 * 0.003, 1e-12);
+  const auto modes = fem::solve_modes(s.model, s.options);
+  EXPECT_EQ(modes.rigid_modes, 0);
+  EXPECT_GT(modes.omega[0], 0.0);
+  EXPECT_NE(s.quality.find("triangular shells"), std::string::npos) << s.quality;
 }
 
 // A beam group: the stiffener's lines become beams with the group's rectangle.

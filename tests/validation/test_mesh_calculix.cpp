@@ -27,6 +27,7 @@
 #include "pdamp/fem/builders.hpp"
 #include "pdamp/fem/mesh/gmsh_reader.hpp"
 #include "pdamp/fem/mesh/group_sections.hpp"
+#include "pdamp/fem/mesh/nastran_reader.hpp"
 #include "pdamp/fem/modal_solver.hpp"
 
 namespace {
@@ -45,7 +46,8 @@ bool is_torsion(const ModalModel& m, int k) {
   return rx > other;
 }
 
-void compare_with_ccx(const Model& model, const std::string& name) {
+// Compares modes 1..checked (of kModes computed and printed) with ccx.
+void compare_with_ccx(const Model& model, const std::string& name, int checked = kModes) {
   const auto work = std::filesystem::temp_directory_path() / fmt::format("pdamp_ccx_{}", name);
   const auto ccx = pdamp::testing::run_ccx_frequencies(model, kModes, work);
   if (!ccx) GTEST_SKIP() << "ccx (CalculiX) is not installed: scripts/install-deps.sh --peers";
@@ -59,7 +61,7 @@ void compare_with_ccx(const Model& model, const std::string& name) {
     const double diff = f[k] / (*ccx)[static_cast<std::size_t>(k)] - 1.0;
     std::printf("%s mode %2d  %-8s pdamp %10.3f Hz  ccx S4 %10.3f Hz  %+7.3f %%\n", name.c_str(), k + 1,
                 torsion ? "torsion" : "bending", f[k], (*ccx)[static_cast<std::size_t>(k)], 100 * diff);
-    EXPECT_LT(std::abs(diff), torsion ? 0.02 : 0.01) << name << " mode " << k + 1;
+    if (k < checked) EXPECT_LT(std::abs(diff), torsion ? 0.02 : 0.01) << name << " mode " << k + 1;
   }
 }
 
@@ -72,6 +74,22 @@ TEST(MeshCalculix, GmshBladeModesAgree) {
   mesh::ImportedMesh m = mesh::apply_group_properties(mesh::read_gmsh_file(file, mesh::UnitSystem::MmTonneSecond), {skin});
   m.model.clamp("root");
   compare_with_ccx(m.model, "blade");
+}
+
+// The blade as Nastran bulk data (blade.bdf, the same mesh with MAT1, PSHELL and the SPC1 root
+// clamp): the Nastran reader's model against ccx.
+TEST(MeshCalculix, NastranBladeModesAgree) {
+  const std::string file = std::string(PDAMP_SOURCE_DIR) + "/examples/blade_mesh/blade.bdf";
+  compare_with_ccx(mesh::read_nastran_file(file, mesh::UnitSystem::MmTonneSecond).model, "blade_bdf");
+}
+
+// The 200 x 60 x 3 mm plate as Nastran bulk data: 20 x 6 CQUAD4, clamped at x = 0 by SPC1.
+// Modes 1-6 are checked; on this mesh modes 7, 9 and 10 (chordwise bending, three elements per
+// half wave across the width) part by 1.1-1.7 % through the two formulations' discretisation
+// errors (printed, not checked); on 40 x 12 (PlateModesAgree) all ten agree within 1 %.
+TEST(MeshCalculix, NastranPlateModesAgree) {
+  const std::string file = std::string(PDAMP_SOURCE_DIR) + "/tests/data/plate_200x60x3_quads.bdf";
+  compare_with_ccx(mesh::read_nastran_file(file, mesh::UnitSystem::MmTonneSecond).model, "plate_bdf", 6);
 }
 
 TEST(MeshCalculix, PlateModesAgree) {

@@ -13,9 +13,10 @@
 //     Q_ext = -(e . Gamma_translation) a sin(w t)      (Gamma: participation factors)
 //   response along e_r at point p_r: x = e_r^T Phi_r q (relative; the base motion is added back
 //   for a base excitation).
-// Cavity placement: the cavity must sit in or on the structure: the structure point nearest its
-// centre may be no farther than the cavity's own extent in that direction plus the local half
-// thickness. Attachment, force and response points must lie in the material.
+// Cavity placement (cavity_placement.hpp): a cavity on the surface must have its footprint over
+// the structure and touch it without entering the material; a bored one must lie in the material
+// with cavity.wall_thickness all round, and its material is taken out of the model. Attachment,
+// force and response points must lie in the material.
 #include <string>
 #include <vector>
 
@@ -41,6 +42,7 @@ struct CoupledStructure {
   std::string source;                    // see fem::BuiltStructure: origin, units, warnings,
   std::vector<std::string> warnings;     // mass, centre of gravity and bounding box of the
   std::vector<std::string> summary;      // structure (before the empty cavities are added)
+  std::string quality;                   // and its element quality summary
   std::vector<AttachedCavity> cavities;   // one per damper
   Eigen::VectorXd unit_load;              // Q_ext per unit amplitude (N or m/s^2)
   bool base_excitation = false;

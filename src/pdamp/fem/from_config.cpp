@@ -8,6 +8,8 @@
 #include "pdamp/fem/locate.hpp"
 #include "pdamp/fem/mesh/gmsh_reader.hpp"
 #include "pdamp/fem/mesh/group_sections.hpp"
+#include "pdamp/fem/mesh/nastran_reader.hpp"
+#include "pdamp/fem/element_quality.hpp"
 
 namespace pdamp::fem {
 
@@ -54,17 +56,10 @@ mesh::ImportedMesh read_mesh(const config::FeModelConfig& fe) {
         if (g.beam) p.beam = beam_section(*g.beam, p.material.poisson_ratio);
         groups.push_back(p);
       }
-      mesh::ImportedMesh m =
-          with_origin(c.origin, [&] { return mesh::apply_group_properties(mesh::read_gmsh_file(c.path, units), groups); });
-      // Until the three-node shell is assembled, a triangle would add nodes without stiffness.
-      if (!m.model.triangles.empty())
-        throw InputError(fmt::format("{}: {} holds {} triangles; this build assembles quadrangle shells only (mesh "
-                                     "with Recombine, or Mesh.RecombineAll = 1)",
-                                     c.origin, c.path, m.model.triangles.size()));
-      return m;
+      return with_origin(c.origin, [&] { return mesh::apply_group_properties(mesh::read_gmsh_file(c.path, units), groups); });
     }
     case config::MeshConfig::Format::Nastran:
-      throw InputError(fmt::format("{}: Nastran bulk data is not read by this build", c.origin));
+      return with_origin(c.origin, [&] { return mesh::read_nastran_file(c.path, units); });
   }
   throw InputError(fmt::format("{}: unknown mesh format", c.origin));
 }
@@ -205,6 +200,7 @@ BuiltStructure build_structure(const config::StructureConfig& c) {
     o.damping.ratios = fe.modes.damping_ratios;
   }
   out.summary = describe_mass_and_extent(m, o.mass);
+  if (!m.shells.empty() || !m.triangles.empty() || !m.beams.empty()) out.quality = describe(m, assess_quality(m));
   return out;
 }
 

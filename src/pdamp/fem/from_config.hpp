@@ -23,6 +23,7 @@ struct BuiltStructure {
   std::string source;
   std::vector<std::string> warnings;
   std::vector<std::string> summary;
+  std::string quality;  // element quality summary, lines ending in '\n' (element_quality.hpp)
 };
 
 // Throws InputError for kind = "prescribed" (no finite-element model).

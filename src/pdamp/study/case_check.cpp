@@ -49,6 +49,7 @@ std::string check_coupled(const config::CaseConfig& c) {
   s += fmt::format("structure: {}\n", st.source);
   for (const auto& w : st.warnings) s += fmt::format("  warning: {}\n", w);
   for (const auto& line : st.summary) s += fmt::format("  {}\n", line);
+  s += st.quality;
   for (const auto& n : st.notes) s += n + "\n";
   s += fmt::format("structure: {} nodes, {} modes kept:", st.model.num_nodes(), st.num_modes());
   for (int k = 0; k < st.num_modes(); ++k) s += fmt::format(" {:.5g}", st.modes.omega[k] / (2 * 3.14159265358979323846));
