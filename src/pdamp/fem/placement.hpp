@@ -31,7 +31,8 @@
 // meaningless. The centre of mass of the removed material moves to the element's own (an error of
 // at most half an element); scaling the modulus by s_e is a first estimate of the local loss of
 // stiffness (exact for membrane stiffness of a uniform cut, conservative for bending of a bore on
-// the mid-plane).
+// the mid-plane). Two bores cutting the same element scale it twice, s_1 s_2 instead of
+// s_1 + s_2 - 1: a second-order error in the cut fractions.
 // Units: m, kg.
 #include <string>
 
