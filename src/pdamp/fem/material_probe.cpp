@@ -95,7 +95,10 @@ Piece beam_piece(const Vector3& a, const Vector3& b, const BeamSection& s) {
   pc.axes.row(0) = ex.transpose();
   pc.axes.row(1) = ez.cross(ex).transpose();
   pc.axes.row(2) = ez.transpose();
-  pc.half = {0.5 * length, 0.5 * std::sqrt(12 * s.iz / s.area), 0.5 * std::sqrt(12 * s.iy / s.area)};
+  // A rod (no bending inertia): the square of its area.
+  const bool square = s.rod || !(s.iy > 0 && s.iz > 0);
+  pc.half = {0.5 * length, 0.5 * (square ? std::sqrt(s.area) : std::sqrt(12 * s.iz / s.area)),
+             0.5 * (square ? std::sqrt(s.area) : std::sqrt(12 * s.iy / s.area))};
   pc.volume = length * s.area;
   return pc;
 }

@@ -8,7 +8,7 @@
 //     the beam, z the section's orientation), with the section's equivalent rectangle
 //     b_y = sqrt(12 I_z / A), b_z = sqrt(12 I_y / A): the rectangle of the same area and second
 //     moments (exact for a rectangular section; for a round bar of diameter d a 0.87 d square, so a
-//     check on it errs on the safe side).
+//     check on it errs on the safe side); for a rod (no bending inertia) the square of its area.
 // The material is the union of the pieces. Its boundary near a point x held by a piece: that
 // piece's faces (shell: top and bottom, at h/2 - |e3 . (x - o)|; beam: the four sides), the free
 // edges of the shell mesh (edges of one element only; the side face is the edge swept along the

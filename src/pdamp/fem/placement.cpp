@@ -36,7 +36,8 @@ Vector3 normal_at(const Model& model, const Location& loc, const Vector3& p) {
     const Vector3 ez = (s.orientation - s.orientation.dot(ex) * ex).normalized();
     const Vector3 ey = ez.cross(ex);
     // The face of the section's equivalent rectangle (b_y, b_z) the point lies beyond.
-    const double by = std::sqrt(12 * s.iz / s.area), bz = std::sqrt(12 * s.iy / s.area);
+    const bool square = s.rod || !(s.iy > 0 && s.iz > 0);
+    const double by = square ? 1.0 : std::sqrt(12 * s.iz / s.area), bz = square ? 1.0 : std::sqrt(12 * s.iy / s.area);
     n = std::abs(to_p.dot(ey)) / by > std::abs(to_p.dot(ez)) / bz ? ey : ez;
   } else if (to_p.norm() > 0) {
     n = to_p.normalized();
