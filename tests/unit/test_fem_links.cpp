@@ -72,6 +72,38 @@ TEST(FemLinks, RigidLinkEdgeMovesRigidly) {
   }
 }
 
+TEST(FemLinks, WithoutLinksTheMapIsThePlainSelection) {
+  // No link: no T is stored, expand / reduce_load are the selection of the free DOFs.
+  const Model m = strip();
+  const AssembledSystem sys = assemble(m, MassKind::Consistent);
+  EXPECT_FALSE(sys.dofs.has_links());
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(sys.dofs.num_free());
+  q[7] = 1.0;
+  const Eigen::VectorXd u = sys.dofs.expand(q);
+  EXPECT_EQ(u.sum(), 1.0);
+  EXPECT_EQ(u[sys.dofs.global_index[7]], 1.0);
+  EXPECT_EQ(sys.dofs.reduce_load(u), q);
+}
+
+TEST(FemLinks, LoadOnADependentNodeActsThroughTheLink) {
+  // A force F on an RBE2-dependent node at offset d is, through T^T, the force F and the moment
+  // d x F on the independent node (statics of a rigid body), to round-off.
+  Model m = strip();
+  const auto edge = m.node_sets.at("x_max");
+  const int ind = edge[2], dep = edge[0];
+  m.rigid_links.push_back({ind, {dep}, kAllComponents});
+  const AssembledSystem sys = assemble(m, MassKind::Consistent);
+  ASSERT_TRUE(sys.dofs.has_links());
+  EXPECT_LT(sys.dofs.free_index[static_cast<std::size_t>(6 * dep)], 0);
+  Vector6 f = Vector6::Zero();
+  f << 1.0, -2.0, 3.0, 0.1, 0.0, -0.2;
+  const Vector3 d = m.nodes[static_cast<std::size_t>(dep)] - m.nodes[static_cast<std::size_t>(ind)];
+  Vector6 g = f;
+  g.tail<3>() += d.cross(Vector3(f.head<3>()));
+  const Eigen::VectorXd a = nodal_load(sys.dofs, dep, f), b = nodal_load(sys.dofs, ind, g);
+  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-14);
+}
+
 TEST(FemLinks, InterpolationReferenceIsWeightedAverage) {
   // An RBE3 reference node at the weighted centroid of four plate nodes (translations 123 as
   // independent components, weights 1, 2, 3, 4). For a reference at the weighted centroid the
