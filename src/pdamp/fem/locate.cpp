@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <limits>
 
 #include "pdamp/core/error.hpp"
@@ -36,35 +37,39 @@ Eigen::Vector2d invert_bilinear(const ShellFrame& f, const Eigen::Vector2d& q) {
   return s;
 }
 
-// Nearest point of the triangle (a, b, c) to p, as barycentric weights (w_a, w_b, w_c).
-Eigen::Vector3d triangle_weights(const Vector3& p, const Vector3& a, const Vector3& b, const Vector3& c) {
-  const Vector3 e1 = b - a, e2 = c - a, d = p - a;
-  // In-plane barycentric coordinates of the projection: Gram system of (e1, e2).
-  const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2);
-  const double det = g11 * g22 - g12 * g12;
-  const double s = (g22 * d.dot(e1) - g12 * d.dot(e2)) / det;
-  const double t = (g11 * d.dot(e2) - g12 * d.dot(e1)) / det;
-  if (s >= 0 && t >= 0 && s + t <= 1) return {1 - s - t, s, t};
-  // Outside: the nearest point of the three sides.
-  Eigen::Vector3d best(1, 0, 0);
-  double best_d = std::numeric_limits<double>::infinity();
-  const Vector3* v[3] = {&a, &b, &c};
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3;
-    const Vector3 e = *v[j] - *v[i];
-    const double u = std::clamp((p - *v[i]).dot(e) / e.squaredNorm(), 0.0, 1.0);
-    const double dist = (p - (*v[i] + u * e)).squaredNorm();
-    if (dist < best_d) {
-      best_d = dist;
-      best.setZero();
-      best[i] = 1 - u;
-      best[j] = u;
-    }
-  }
-  return best;
-}
-
 }  // namespace
+
+// Ericson, Real-Time Collision Detection, 5.1.5: the Voronoi region of p among the triangle's
+// vertices, edges and face decides which feature is nearest.
+Vector3 triangle_nearest_weights(const Vector3& a, const Vector3& b, const Vector3& c, const Vector3& p) {
+  const Vector3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
+  const Vector3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    return {1 - v, v, 0};
+  }
+  const Vector3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    return {1 - w, 0, w};
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0, 1 - w, w};
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  return {1 - v - w, v, w};
+}
 
 NearestNode nearest_node(const Model& model, const Vector3& p) {
   if (model.nodes.empty()) throw InputError("structure has no node");
@@ -116,7 +121,7 @@ Location locate(const Model& model, const Vector3& p) {
     const Vector3& a = model.nodes[static_cast<std::size_t>(el.nodes[0])];
     const Vector3& b = model.nodes[static_cast<std::size_t>(el.nodes[1])];
     const Vector3& c = model.nodes[static_cast<std::size_t>(el.nodes[2])];
-    const Eigen::Vector3d w = triangle_weights(p, a, b, c);
+    const Vector3 w = triangle_nearest_weights(a, b, c, p);
     const Vector3 foot = w[0] * a + w[1] * b + w[2] * c;
     const double dist = (p - foot).norm();
     if (dist < best.distance) {
@@ -144,7 +149,9 @@ Location locate(const Model& model, const Vector3& p) {
       best.weights = {1 - t, t};
       best.foot = foot;
       best.distance = dist;
-      best.thickness_allowance = 0.5 * std::sqrt(12 * std::max(s.iy, s.iz) / s.area);
+      // Half depth of the equivalent rectangle; a rod (no bending inertia): the radius of its area.
+      best.thickness_allowance = s.rod ? std::sqrt(s.area / std::numbers::pi)
+                                       : 0.5 * std::sqrt(12 * std::max(s.iy, s.iz) / s.area);
     }
   }
   if (best.element < 0) {
