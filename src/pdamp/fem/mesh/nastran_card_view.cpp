@@ -46,6 +46,9 @@ long long CardView::integer_or(int k, const char* name, long long fallback, cons
 }
 
 Ref CardView::ref(int k, const char* name, const char* what) const {
+  long long id = 0;
+  if (parse_integer(text(k), id) && id > 0 && id <= 999999999) return {id, k, line(k)};
+  // Only a bad field gets here: the message is built on this path alone.
   const std::string allowed = fmt::format("{} > 0", what);
   const long long v = integer(k, name, allowed.c_str());
   if (v <= 0 || v > 999999999) fail(k, name, fmt::format("{} (allowed: {} up to 999999999)", v, allowed));
