@@ -136,6 +136,8 @@ TEST(NastranPlate, TrianglesGiveTheBuiltInPlatesModes) {
   // Same nodes, a different (triangular) element: within 1 % of the quads on the first six modes
   // (the acceptance bound for a 20 x 6 mesh of three-node shells).
   const Eigen::VectorXd a = modes(read.model, 6), b = modes(builtin_plate(), 6);
+  std::printf("triangles read from the BDF against the built-in (quad) plate, modes 1-6: max relative difference %.2e\n",
+              max_relative(a, b));
   EXPECT_LT(max_relative(a, b), 0.01) << "triangles " << a.transpose() / (2 * std::numbers::pi) << " Hz, quads "
                                       << b.transpose() / (2 * std::numbers::pi);
 }
