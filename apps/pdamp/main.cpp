@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "pdamp/core/error.hpp"
+#include "pdamp/core/text.hpp"
 #include "pdamp/version.hpp"
 
 int main(int argc, char** argv) {
@@ -26,10 +27,11 @@ int main(int argc, char** argv) {
   try {
     for (const CLI::App* sub : app.get_subcommands()) return actions.at(sub)();
   } catch (const pdamp::Error& e) {
-    std::fprintf(stderr, "pdamp: error: %s\n", e.what());
+    // One line of at most 300 bytes, control characters escaped (core/text.hpp).
+    std::fprintf(stderr, "pdamp: error: %s\n", pdamp::one_line(e.what(), 300 - 14).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "pdamp: internal error: %s\n", e.what());
+    std::fprintf(stderr, "pdamp: internal error: %s\n", pdamp::one_line(e.what(), 300 - 23).c_str());
     return 3;
   }
   return 0;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "pdamp/config/sections.hpp"
+#include "pdamp/core/direction.hpp"
 
 namespace pdamp::config {
 
@@ -17,7 +18,7 @@ constexpr KeySpec kCoupledKeys[] = {
     {.path = "excitation.kind", .type = ValueType::String, .default_toml = "\"force\"", .choices = "force|base",
      .doc = "`force`: F sin(2 pi f t) at `point` along `direction`; `base`: the supports (clamps, springs) "
             "move with acceleration a sin(2 pi f t) along `direction`."},
-    {.path = "excitation.point", .type = ValueType::Vec3, .unit = "m", .default_toml = "-",
+    {.path = "excitation.point", .type = ValueType::Vec3, .unit = "m", .default_toml = "-", .min = -1.0e4, .max = 1.0e4,
      .doc = "Where the force acts (required for a force); must lie in the material."},
     {.path = "excitation.direction", .type = ValueType::Vec3, .unit = "1", .default_toml = "[0, 0, 1]",
      .doc = "Direction of the force or of the base motion (normalised)."},
@@ -56,7 +57,7 @@ constexpr KeySpec kCoupledKeys[] = {
     {.path = "response", .type = ValueType::TableArray, .default_toml = "-",
      .doc = "Response points (at least one for a finite-element structure); the first one defines the peak."},
     {.path = "response.name", .type = ValueType::String, .default_toml = "-", .doc = "Name in the tables (default: r<i>)."},
-    {.path = "response.point", .type = ValueType::Vec3, .unit = "m", .default_toml = "",
+    {.path = "response.point", .type = ValueType::Vec3, .unit = "m", .default_toml = "", .min = -1.0e4, .max = 1.0e4,
      .doc = "Where the response is measured; must lie in the material."},
     {.path = "response.direction", .type = ValueType::Vec3, .unit = "1", .default_toml = "[0, 0, 1]",
      .doc = "Direction of the measured motion (normalised)."},
@@ -67,8 +68,8 @@ constexpr KeySpec kCoupledKeys[] = {
      .max = 1.0, .doc = "Fill ratios (0: the empty damper, computed from the linear response)."},
     {.path = "study.count", .type = ValueType::RealList, .unit = "1", .default_toml = "-", .min = 0.0,
      .max = 5.0e7, .doc = "Particle counts (whole numbers)."},
-    {.path = "study.density", .type = ValueType::RealList, .unit = "kg/m^3", .default_toml = "-", .min = 0.0,
-     .max = 1.0e5, .min_exclusive = true, .doc = "Particle densities."},
+    {.path = "study.density", .type = ValueType::RealList, .unit = "kg/m^3", .default_toml = "-", .min = 1.0,
+     .max = 1.0e5, .doc = "Particle densities."},
     {.path = "study.diameter", .type = ValueType::RealList, .unit = "m", .default_toml = "-", .min = 0.0,
      .max = 1.0, .min_exclusive = true, .doc = "Particle diameters."},
     {.path = "study.youngs_modulus", .type = ValueType::RealList, .unit = "Pa", .default_toml = "-", .min = 1.0e3,
@@ -84,15 +85,21 @@ constexpr KeySpec kCoupledKeys[] = {
      .doc = "Excitation amplitudes (instead of a list in excitation.amplitude)."},
 };
 
+// Bounds on what a case file may ask for. A case is at least one DEM run per frequency, seconds
+// to hours each: 100 000 cases is beyond any single study, and the bound keeps a mistyped list
+// from exhausting memory or the user's patience (docs/user-guide.md, "Limits").
+constexpr std::size_t kMaxStudyCases = 100000;
+constexpr std::size_t kMaxFrequencies = 100000;
+
 constexpr const char* kStudyNames[] = {"fill_ratio", "count", "density", "diameter", "youngs_modulus",
                                        "friction", "restitution", "cavity_scale", "amplitude"};
 
 bool is_fe_only(const Section& root, std::string_view key) { return root.has(key); }
 
 Vec3 unit(const Section& s, std::string_view key) {
-  const Vec3 v = s.vec3(key);
+  const Vec3 v = unit_direction(s.vec3(key));  // exact for any components (core/direction.hpp)
   if (norm(v) == 0.0) s.fail(key, "must not be the zero vector");
-  return normalized(v);
+  return v;
 }
 
 // The steady-state rule of [sweep], read for both studies.
@@ -196,6 +203,20 @@ void read_coupled(const Section& root, CaseConfig& c) {
   if (st.has("amplitude") && ex.amplitudes.size() > 1)
     st.fail("amplitude", "give the amplitude list either here or in excitation.amplitude, not both");
   if (st.has("fill_ratio") && st.has("count")) st.fail("count", "vary either fill_ratio or count, not both");
+
+  // The number of cases, the product of the list lengths, without overflow.
+  if (sw.frequencies.size() > kMaxFrequencies)
+    w.fail("frequencies", fmt::format("{} frequencies; allowed: at most {}", sw.frequencies.size(), kMaxFrequencies));
+  std::size_t cases = ex.amplitudes.size();
+  if (cases > kMaxStudyCases)
+    e.fail("amplitude", fmt::format("{} amplitudes; allowed: at most {} cases", cases, kMaxStudyCases));
+  for (const auto& p : c.study.parameters) {
+    if (p.values.size() > kMaxStudyCases / cases)
+      st.fail(p.name, fmt::format("the study lists make more than {} cases (this list has {} values); allowed: at "
+                                  "most {} cases (product of the list lengths)",
+                                  kMaxStudyCases, p.values.size(), kMaxStudyCases));
+    cases *= p.values.size();
+  }
 }
 
 }  // namespace pdamp::config

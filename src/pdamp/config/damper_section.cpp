@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "pdamp/config/sections.hpp"
+#include "pdamp/core/direction.hpp"
 
 namespace pdamp::config {
 
@@ -19,7 +20,7 @@ constexpr KeySpec kDamperKeys[] = {
      .max = 10.0, .min_exclusive = true, .doc = "Cylinder inner diameter (required for a cylinder)."},
     {.path = "damper.cavity.length", .type = ValueType::Real, .unit = "m", .default_toml = "-", .min = 0.0,
      .max = 10.0, .min_exclusive = true, .doc = "Cylinder inner length along its axis (required for a cylinder)."},
-    {.path = "damper.cavity.center", .type = ValueType::Vec3, .unit = "m", .default_toml = "[0, 0, 0]",
+    {.path = "damper.cavity.center", .type = ValueType::Vec3, .unit = "m", .default_toml = "[0, 0, 0]", .min = -1.0e4, .max = 1.0e4,
      .doc = "Centre of the cavity at rest, in the global frame."},
     {.path = "damper.cavity.axis", .type = ValueType::Vec3, .unit = "1", .default_toml = "[0, 0, 1]",
      .doc = "Direction of the cavity's local z axis (the cylinder axis), normalised; any orientation."},
@@ -28,7 +29,7 @@ constexpr KeySpec kDamperKeys[] = {
     // attachment to a finite-element structure
     {.path = "damper.attachment", .type = ValueType::Table, .default_toml = "-",
      .doc = "How the cavity is fixed to a finite-element structure (not read for kind = \"prescribed\")."},
-    {.path = "damper.attachment.point", .type = ValueType::Vec3, .unit = "m", .default_toml = "-",
+    {.path = "damper.attachment.point", .type = ValueType::Vec3, .unit = "m", .default_toml = "-", .min = -1.0e4, .max = 1.0e4,
      .doc = "Point of the structure the cavity is fixed to (default: the cavity centre); must lie in the material."},
     {.path = "damper.attachment.region_radius", .type = ValueType::Real, .unit = "m", .default_toml = "0.0",
      .min = 0.0, .max = 10.0,
@@ -46,7 +47,7 @@ constexpr KeySpec kDamperKeys[] = {
      .min = 0.0, .max = 0.5, .max_exclusive = true,
      .doc = "Polydispersity: diameters uniform in [d (1 - s), d (1 + s)]."},
     {.path = "damper.particles.density", .type = ValueType::Real, .unit = "kg/m^3", .default_toml = "7800.0",
-     .min = 0.0, .max = 1.0e5, .min_exclusive = true, .doc = "Particle material density."},
+     .min = 1.0, .max = 1.0e5, .doc = "Particle material density."},
     {.path = "damper.particles.youngs_modulus", .type = ValueType::Real, .unit = "Pa", .default_toml = "2.0e11",
      .min = 1.0e3, .max = 2.0e12, .doc = "Particle Young's modulus E."},
     {.path = "damper.particles.poisson_ratio", .type = ValueType::Real, .unit = "1", .default_toml = "0.3",
@@ -133,9 +134,8 @@ std::vector<DamperConfig> read_dampers(const Section& root) {
     }
     cav.origin = c.location("center");
     cav.center = c.vec3("center");
-    cav.axis = c.vec3("axis");
+    cav.axis = unit_direction(c.vec3("axis"));  // exact for any components (core/direction.hpp)
     if (norm(cav.axis) == 0.0) c.fail("axis", "must not be the zero vector");
-    cav.axis = normalized(cav.axis);
     cav.roll = c.real("roll");
 
     const Section p = d.table("particles");

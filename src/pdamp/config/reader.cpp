@@ -9,6 +9,7 @@
 
 #include "pdamp/config/schema.hpp"
 #include "pdamp/core/error.hpp"
+#include "pdamp/core/text.hpp"
 
 namespace pdamp::config {
 
@@ -65,6 +66,22 @@ bool is_choice(const KeySpec& s, std::string_view v) {
   return false;
 }
 
+// An integer against the record's range, compared as an integer: a double holds integers exactly
+// only up to 2^53, and the range of a seed is [0, 9e18]. The bounds of integer keys are whole
+// numbers; a bound beyond the int64 range is no bound.
+bool integer_in_range(const KeySpec& s, std::int64_t v) {
+  constexpr double big = 9.2e18;  // below 2^63 = 9.223e18
+  if (s.min > -big) {
+    const auto lo = static_cast<std::int64_t>(std::ceil(s.min));
+    if (s.min_exclusive ? !(v > lo) : !(v >= lo)) return false;
+  }
+  if (s.max < big) {
+    const auto hi = static_cast<std::int64_t>(std::floor(s.max));
+    if (s.max_exclusive ? !(v < hi) : !(v <= hi)) return false;
+  }
+  return true;
+}
+
 // Checks one value node against its record (type and range); "" when fine, else the problem.
 std::string check_value(const KeySpec& s, const toml::node& n) {
   auto number_ok = [&](const toml::node& x, std::string& why) {
@@ -82,8 +99,11 @@ std::string check_value(const KeySpec& s, const toml::node& n) {
       number_ok(n, why);
       break;
     case ValueType::Integer:
-      if (!n.is_integer()) why = "expected an integer";
-      else number_ok(n, why);
+      if (!n.is_integer()) {
+        why = "expected an integer";
+      } else if (const std::int64_t v = *n.value_exact<std::int64_t>(); !integer_in_range(s, v)) {
+        why = fmt::format("value {} is out of range; allowed: {}{}", v, range_text(s), unit_suffix(s));
+      }
       break;
     case ValueType::Boolean:
       if (!n.is_boolean()) why = "expected true or false";
@@ -91,7 +111,7 @@ std::string check_value(const KeySpec& s, const toml::node& n) {
     case ValueType::String:
       if (!n.is_string()) why = "expected a string";
       else if (!is_choice(s, *n.value<std::string>()))
-        why = fmt::format("'{}' is not allowed; allowed: {}", *n.value<std::string>(), range_text(s));
+        why = fmt::format("'{}' is not allowed; allowed: {}", echo(*n.value<std::string>()), range_text(s));
       break;
     case ValueType::Vec3: {
       const auto* a = n.as_array();
@@ -140,7 +160,7 @@ std::string check_value(const KeySpec& s, const toml::node& n) {
   }
   std::string hint = best.empty() ? fmt::format("known keys here: {}", fmt::join(siblings, ", "))
                                   : fmt::format("did you mean '{}'?", best);
-  throw InputError(fmt::format("{}: unknown key '{}'; {}", line_prefix(doc.filename, &n), display, hint));
+  throw InputError(fmt::format("{}: unknown key '{}'; {}", line_prefix(doc.filename, &n), echo(display), hint));
 }
 
 // Walks the document, checking every key against the schema.
@@ -152,12 +172,12 @@ void validate(const Document& doc, const toml::table& t, const std::string& spec
     const KeySpec* s = find_key(spec_path);
     if (s == nullptr) {
       if (const RetiredKey* r = find_retired_key(spec_path))
-        throw InputError(fmt::format("{}: {}: is no longer read; {}", line_prefix(doc.filename, &v), display,
+        throw InputError(fmt::format("{}: {}: is no longer read; {}", line_prefix(doc.filename, &v), echo(display),
                                      r->replacement));
       unknown_key(doc, v, display, spec_path);
     }
     if (const std::string why = check_value(*s, v); !why.empty())
-      throw InputError(fmt::format("{}: {}: {}", line_prefix(doc.filename, &v), display, why));
+      throw InputError(fmt::format("{}: {}: {}", line_prefix(doc.filename, &v), echo(display), why));
     if (s->type == ValueType::Table) {
       validate(doc, *v.as_table(), spec_path, display);
     } else if (s->type == ValueType::TableArray) {
@@ -362,7 +382,7 @@ namespace {
 void apply_override(toml::table& root, const std::string& filename, const std::string& setting) {
   const auto eq = setting.find('=');
   auto bad = [&](std::string_view why) {
-    return InputError(fmt::format("{}: --set '{}': {}", filename, setting, why));
+    return InputError(fmt::format("{}: --set '{}': {}", filename, echo(setting), why));
   };
   if (eq == std::string::npos || eq == 0) throw bad("expected key=value, e.g. run.seed=2");
   const std::string path = setting.substr(0, eq);
@@ -370,7 +390,7 @@ void apply_override(toml::table& root, const std::string& filename, const std::s
   try {
     value = toml::parse("v = " + setting.substr(eq + 1));
   } catch (const toml::parse_error& e) {
-    throw bad(fmt::format("the value is not valid TOML ({}); quote strings: key=\"text\"", e.description()));
+    throw bad(fmt::format("the value is not valid TOML ({}); quote strings: key=\"text\"", echo(e.description())));
   }
   toml::table* t = &root;
   std::size_t start = 0;
@@ -381,7 +401,10 @@ void apply_override(toml::table& root, const std::string& filename, const std::s
     std::optional<std::size_t> index;
     if (const auto br = seg.find('['); br != std::string::npos) {
       if (seg.back() != ']') throw bad("malformed index");
-      index = static_cast<std::size_t>(std::stoul(seg.substr(br + 1, seg.size() - br - 2)));
+      const std::string digits = seg.substr(br + 1, seg.size() - br - 2);
+      if (digits.empty() || digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos)
+        throw bad("the index in [...] must be a whole number from 0 to 999999, e.g. damper[0].particles.count=100");
+      index = static_cast<std::size_t>(std::stoul(digits));
       seg = seg.substr(0, br);
     }
     if (dot == std::string::npos) {
@@ -393,11 +416,11 @@ void apply_override(toml::table& root, const std::string& filename, const std::s
     if (index) {
       auto* arr = next ? next->as_array() : nullptr;
       if (arr == nullptr || *index >= arr->size() || !(*arr)[*index].is_table())
-        throw bad(fmt::format("there is no [[{}]] block number {} in the file", seg, *index));
+        throw bad(fmt::format("there is no [[{}]] block number {} in the file", echo(seg), *index));
       t = (*arr)[*index].as_table();
     } else {
       if (next == nullptr) next = &t->insert(seg, toml::table{}).first->second;
-      if (!next->is_table()) throw bad(fmt::format("'{}' is not a table", seg));
+      if (!next->is_table()) throw bad(fmt::format("'{}' is not a table", echo(seg)));
       t = next->as_table();
     }
     start = dot + 1;
@@ -412,7 +435,7 @@ Section open_case_text(std::string_view text, const std::string& filename, const
     doc->root = toml::parse(text, filename);
   } catch (const toml::parse_error& e) {
     throw InputError(fmt::format("{}:{}:{}: malformed TOML: {}", filename, e.source().begin.line,
-                                 e.source().begin.column, e.description()));
+                                 e.source().begin.column, echo(e.description(), 160)));
   }
   for (const auto& o : overrides) apply_override(doc->root, filename, o);
   validate(*doc, doc->root, "", "");

@@ -6,7 +6,8 @@ namespace pdamp::config {
 namespace {
 constexpr KeySpec kRunKeys[] = {
     {.path = "run", .type = ValueType::Table, .default_toml = "-", .doc = "Time stepping and measuring."},
-    {.path = "run.gravity", .type = ValueType::Vec3, .unit = "m/s^2", .default_toml = "[0, 0, -9.81]",
+    {.path = "run.gravity", .type = ValueType::Vec3, .unit = "m/s^2", .default_toml = "[0, 0, -9.81]", .min = -1.0e6,
+     .max = 1.0e6,
      .doc = "Gravitational acceleration in the global frame."},
     {.path = "run.dt_fraction", .type = ValueType::Real, .unit = "1", .default_toml = "0.2", .min = 0.0,
      .max = 1.0, .min_exclusive = true,

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "pdamp/config/sections.hpp"
+#include "pdamp/core/direction.hpp"
 #include "pdamp/core/error.hpp"
 
 #include <fmt/format.h>
@@ -53,7 +54,7 @@ constexpr KeySpec kStructureKeys[] = {
     {.path = "structure.material.poisson_ratio", .type = ValueType::Real, .unit = "1", .default_toml = "0.3",
      .min = 0.0, .max = 0.5, .max_exclusive = true, .doc = "Poisson ratio nu."},
     {.path = "structure.material.density", .type = ValueType::Real, .unit = "kg/m^3", .default_toml = "7850.0",
-     .min = 0.0, .max = 1.0e5, .min_exclusive = true, .doc = "Density rho."},
+     .min = 1.0, .max = 1.0e5, .doc = "Density rho."},
     {.path = "structure.plate", .type = ValueType::Table, .default_toml = "-",
      .doc = "Rectangular plate in the x-y plane, [x0, x0 + length] x [y0, y0 + width] (kind = \"plate\")."},
     {.path = "structure.plate.length", .type = ValueType::Real, .unit = "m", .default_toml = "", .min = 0.0,
@@ -68,7 +69,7 @@ constexpr KeySpec kStructureKeys[] = {
      .max = 2000, .doc = "Elements along y."},
     {.path = "structure.plate.clamped_edge", .type = ValueType::String, .default_toml = "\"x_min\"",
      .choices = "x_min|x_max|y_min|y_max|none", .doc = "Edge whose nodes are clamped (all six DOFs fixed)."},
-    {.path = "structure.plate.origin", .type = ValueType::Vec3, .unit = "m", .default_toml = "[0, 0, 0]",
+    {.path = "structure.plate.origin", .type = ValueType::Vec3, .unit = "m", .default_toml = "[0, 0, 0]", .min = -1.0e4, .max = 1.0e4,
      .doc = "Corner (x0, y0, z0) of the plate's mid-surface."},
     {.path = "structure.beam", .type = ValueType::Table, .default_toml = "-",
      .doc = "Straight beam from `start` along `direction` (kind = \"beam\")."},
@@ -86,7 +87,7 @@ constexpr KeySpec kStructureKeys[] = {
      .max = 100.0, .min_exclusive = true, .doc = "Circle: diameter (required for a circle)."},
     {.path = "structure.beam.theory", .type = ValueType::String, .default_toml = "\"euler_bernoulli\"",
      .choices = "euler_bernoulli|timoshenko", .doc = "Beam theory (Timoshenko adds shear deformation and rotary inertia)."},
-    {.path = "structure.beam.start", .type = ValueType::Vec3, .unit = "m", .default_toml = "[0, 0, 0]",
+    {.path = "structure.beam.start", .type = ValueType::Vec3, .unit = "m", .default_toml = "[0, 0, 0]", .min = -1.0e4, .max = 1.0e4,
      .doc = "First end of the beam axis."},
     {.path = "structure.beam.direction", .type = ValueType::Vec3, .unit = "1", .default_toml = "[1, 0, 0]",
      .doc = "Direction of the beam axis (normalised)."},
@@ -104,7 +105,7 @@ constexpr KeySpec kStructureKeys[] = {
      .max = 10.0, .doc = "Damping ratio zeta (same as structure.damping.ratio; give one of them)."},
     {.path = "structure.sdof.axis", .type = ValueType::String, .default_toml = "\"z\"", .choices = "x|y|z",
      .doc = "Direction of motion."},
-    {.path = "structure.sdof.position", .type = ValueType::Vec3, .unit = "m", .default_toml = "[0, 0, 0]",
+    {.path = "structure.sdof.position", .type = ValueType::Vec3, .unit = "m", .default_toml = "[0, 0, 0]", .min = -1.0e4, .max = 1.0e4,
      .doc = "Where the mass is."},
     {.path = "structure.clamp", .type = ValueType::TableArray, .default_toml = "-",
      .doc = "Further clamps (all six DOFs fixed): the nodes of a named set or of a box."},
@@ -116,7 +117,7 @@ constexpr KeySpec kStructureKeys[] = {
      .doc = "Upper corner of the box."},
     {.path = "structure.point_mass", .type = ValueType::TableArray, .default_toml = "-",
      .doc = "Point masses (an empty cavity, a sensor, a bolt) on the structure."},
-    {.path = "structure.point_mass.position", .type = ValueType::Vec3, .unit = "m", .default_toml = "",
+    {.path = "structure.point_mass.position", .type = ValueType::Vec3, .unit = "m", .default_toml = "", .min = -1.0e4, .max = 1.0e4,
      .doc = "Centre of the mass."},
     {.path = "structure.point_mass.mass", .type = ValueType::Real, .unit = "kg", .default_toml = "", .min = 0.0,
      .max = 1.0e9, .doc = "Mass."},
@@ -132,7 +133,7 @@ constexpr KeySpec kStructureKeys[] = {
             "(the point must be in the material)."},
     {.path = "structure.spring", .type = ValueType::TableArray, .default_toml = "-",
      .doc = "Linear springs from the node nearest to `position` to the ground."},
-    {.path = "structure.spring.position", .type = ValueType::Vec3, .unit = "m", .default_toml = "",
+    {.path = "structure.spring.position", .type = ValueType::Vec3, .unit = "m", .default_toml = "", .min = -1.0e4, .max = 1.0e4,
      .doc = "A point on the structure; the spring acts at the nearest node."},
     {.path = "structure.spring.stiffness", .type = ValueType::Vec3, .unit = "N/m", .default_toml = "[0, 0, 0]",
      .min = 0.0, .doc = "Translational stiffness along global x, y, z."},
@@ -193,10 +194,11 @@ void read_fe(const Section& s, StructureConfig& out) {
     }
     c.theory = b.string("theory");
     c.start = b.vec3("start");
-    c.direction = b.vec3("direction");
+    // Unit vectors from here on, however large or small the components given (core/direction.hpp).
+    c.direction = unit_direction(b.vec3("direction"));
     if (norm(c.direction) == 0.0) b.fail("direction", "must not be the zero vector");
-    c.orientation = b.vec3("orientation");
-    if (norm(cross(normalized(c.direction), c.orientation)) < 1e-6 * norm(c.orientation) || norm(c.orientation) == 0.0)
+    c.orientation = unit_direction(b.vec3("orientation"));
+    if (norm(c.orientation) == 0.0 || norm(cross(c.direction, c.orientation)) < 1e-6)
       b.fail("orientation", "must not be zero or parallel to `direction`");
     c.clamped_end = b.string("clamped_end");
   } else {
@@ -275,20 +277,24 @@ StructureConfig read_structure(const Section& root) {
     if (!s.has("motion")) s.fail("motion", "a prescribed structure needs a motion table {direction, amplitude, frequency}");
     const Section m = s.table("motion");
     auto& p = out.prescribed;
-    p.direction = m.vec3("direction");
+    p.direction = unit_direction(m.vec3("direction"));
     if (norm(p.direction) == 0.0) m.fail("direction", "must not be the zero vector");
-    p.direction = normalized(p.direction);
     if (m.has("amplitude") == m.has("acceleration"))
       m.fail("amplitude", "give exactly one of `amplitude` (m) or `acceleration` (m/s^2)");
     if (m.has("amplitude")) p.amplitudes = m.real_list("amplitude");
     else p.accelerations = m.real_list("acceleration");
     p.frequencies = m.real_list("frequency");
+    // As the cases of a study (coupled_section.cpp): a bound on the points, products without overflow.
+    constexpr std::size_t kMaxDrivePoints = 100000;
+    const std::size_t levels = p.amplitudes.size() + p.accelerations.size();
+    if (levels > kMaxDrivePoints || p.frequencies.size() > kMaxDrivePoints / levels)
+      m.fail("frequency", fmt::format("{} amplitudes x {} frequencies make more than {} drive points; allowed: at most {}",
+                                      levels, p.frequencies.size(), kMaxDrivePoints, kMaxDrivePoints));
     for (const Section& e : m.table_array("extra")) {
       MotionTerm t;
       t.kind = e.string("kind") == "rotation" ? MotionTerm::Kind::Rotation : MotionTerm::Kind::Translation;
-      t.axis = e.vec3("axis");
+      t.axis = unit_direction(e.vec3("axis"));
       if (norm(t.axis) == 0.0) e.fail("axis", "must not be the zero vector");
-      t.axis = normalized(t.axis);
       t.amplitude = e.real("amplitude");
       t.frequency = e.real("frequency");
       t.phase = e.real("phase");

@@ -13,12 +13,22 @@
 //   out 4-7 % high, at about 30 steps e >= 0.3 is within 1.5 %, and 1 % at e = 0.05 needs about
 //   200 steps (docs/theory/contact.md, section 8). An unsafe step is
 //   refused unless forced. Units: SI.
+//   A drive of frequency f needs n = 1 / (f dt) >= kMinStepsPerCycle = 20 steps per cycle: the
+//   sine is sampled at n points (phase resolution 2 pi / n = 0.31 rad at 20), and with fewer the
+//   first harmonic and the energy ledger of a block lose their meaning (at 1-2 steps per cycle the
+//   ledger's residual reached -500 %). A drive below it is refused (never rounded up in silence),
+//   as is one above kMaxStepsPerCycle = 1e9 (a cycle of more than 1e9 steps is days of computing
+//   per particle, and it keeps every step count, up to sweep.max_cycles = 1e7 cycles a point,
+//   below 1e16, far inside 64 bits).
 #include <string>
+#include <string_view>
 
 namespace pdamp::dem {
 
 inline constexpr double kMaxRayleighFraction = 0.5;
 inline constexpr double kMinStepsPerContact = 10.0;
+inline constexpr double kMinStepsPerCycle = 20.0;
+inline constexpr double kMaxStepsPerCycle = 1.0e9;
 
 double rayleigh_time_step(double radius_min, double density, double youngs_modulus, double poisson_ratio);
 
@@ -35,5 +45,9 @@ struct TimeStepReport {
   bool safe = true;
   std::string limiting_rule;       // which rule sets `limit`
 };
+
+// Refuses a drive frequency the step cannot resolve (fewer than kMinStepsPerCycle steps of `step`
+// seconds per cycle, or more than kMaxStepsPerCycle): InputError "where: ...". `where` names the frequency key ("file:line: key").
+void require_steps_per_cycle(double step, double frequency, std::string_view where);
 
 }  // namespace pdamp::dem

@@ -77,6 +77,7 @@ std::string check_coupled(const config::CaseConfig& c) {
       for (double f : c.sweep.frequencies) v_cav = std::max(v_cav, coupling::linear_cavity_speed(st, d, f) * sc.amplitude);
     const double v_max = sc.config.run.max_impact_speed.value_or(dem::default_impact_speed(setups, v_cav, sc.config.run.gravity));
     const dem::TimeStepReport ts = dem::choose_time_step(sc.config.run, setups, v_max, c.source_file);
+    for (double f : c.sweep.frequencies) dem::require_steps_per_cycle(ts.dt * sc.config.run.dem_substeps, f, c.sweep.origin);
     std::uint64_t steps = 0;
     double steps_max = 0.0;
     for (double f : c.sweep.frequencies) {
@@ -120,6 +121,7 @@ std::string check_case(const config::CaseConfig& c) {
   const double v_drive = max_drive_velocity(c, setups);
   const double v_max = c.run.max_impact_speed.value_or(dem::default_impact_speed(setups, v_drive, c.run.gravity));
   const dem::TimeStepReport ts = dem::choose_time_step(c.run, setups, v_max, c.source_file);
+  require_drive_resolved(c, ts.dt);
   std::size_t particles = 0;
   double trial_rate = 0.0;  // particle-steps per second
   for (const auto& d : setups) {
@@ -149,13 +151,15 @@ std::string check_case(const config::CaseConfig& c) {
     IsolatedDamperOptions o;
     o.rule = steady_state_rule(c.sweep);
     const std::size_t seeds = fill_seeds(c.run).size(), points = c.structure.prescribed.points().size();
-    std::uint64_t steps = 0, steps_max = 0;
+    // Sums in double: one point's count is below 1e16 (dem::kMaxStepsPerCycle), their sum over
+    // points and seeds need not fit 64 bits.
+    double steps = 0, steps_max = 0;
     for (const auto& pt : c.structure.prescribed.points()) {
-      steps += drive_point_steps(ts.dt, {pt.amplitude, pt.frequency}, o);
-      steps_max += drive_point_max_steps(ts.dt, {pt.amplitude, pt.frequency}, o);
+      steps += static_cast<double>(drive_point_steps(ts.dt, {pt.amplitude, pt.frequency}, o));
+      steps_max += static_cast<double>(drive_point_max_steps(ts.dt, {pt.amplitude, pt.frequency}, o));
     }
-    steps *= seeds;
-    steps_max *= seeds;
+    steps *= static_cast<double>(seeds);
+    steps_max *= static_cast<double>(seeds);
     for (double f : c.structure.prescribed.frequencies)
       s += fmt::format("  {:8.4g} Hz: {:.0f} steps per cycle\n", f, std::ceil(1.0 / (f * ts.dt)));
     s += fmt::format("steady state: {:g} cycles, then blocks of {:g} cycles until power and |F1| change by at most "
@@ -164,10 +168,10 @@ std::string check_case(const config::CaseConfig& c) {
     s += fmt::format("{} drive points x {} fill seed(s) ({}) = {} runs\n", points, seeds, seed_list(c.run),
                      points * seeds);
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    auto time = [&](std::uint64_t n) {
-      return trial_rate > 0 ? static_cast<double>(n) * static_cast<double>(particles) / trial_rate : 0.0;
+    auto time = [&](double n) {
+      return trial_rate > 0 ? n * static_cast<double>(particles) / trial_rate : 0.0;
     };
-    s += fmt::format("{} steps if every point is steady after two blocks, at most {}; estimated run time {} on one "
+    s += fmt::format("{:.0f} steps if every point is steady after two blocks, at most {:.0f}; estimated run time {} on one "
                      "core, about {} on {} cores, at most {} (settling not included)\n",
                      steps, steps_max, Progress::format_duration(time(steps)),
                      Progress::format_duration(time(steps) / cores), cores,

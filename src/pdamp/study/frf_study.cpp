@@ -132,6 +132,8 @@ FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions&
     const double v_max = sc.config.run.max_impact_speed.value_or(
         dem::default_impact_speed(pc.setups, v_cavity, sc.config.run.gravity));
     cr.time_step = dem::choose_time_step(sc.config.run, pc.setups, v_max, c.source_file);
+    for (double f : c.sweep.frequencies)  // the structure's step: dem_substeps DEM steps
+      dem::require_steps_per_cycle(cr.time_step.dt * sc.config.run.dem_substeps, f, c.sweep.origin);
     Rng rng(run_seed[k] + 1);
     for (const auto& s : pc.setups) {
       dem::ParticleBed bed = dem::make_bed(s, sc.config.run.gravity);

@@ -55,6 +55,13 @@ std::uint64_t warmup_cycles(const SteadyStateRule& rule) {
 
 }  // namespace
 
+void require_drive_resolved(const config::CaseConfig& c, double dt) {
+  if (!(dt > 0)) return;
+  const std::string where = fmt::format("{}: structure.motion", c.source_file);
+  for (double f : c.structure.prescribed.frequencies) dem::require_steps_per_cycle(dt, f, where + ".frequency");
+  for (const auto& t : c.structure.prescribed.extra_terms) dem::require_steps_per_cycle(dt, t.frequency, where + ".extra.frequency");
+}
+
 PreparedDampers prepare_dampers(const config::CaseConfig& c) {
   PreparedDampers out;
   out.fill_seed = c.run.seed;
@@ -63,6 +70,7 @@ PreparedDampers prepare_dampers(const config::CaseConfig& c) {
   const double v_max = c.run.max_impact_speed.value_or(
       dem::default_impact_speed(out.setups, max_drive_velocity(c, out.setups), c.run.gravity));
   out.time_step = dem::choose_time_step(c.run, out.setups, v_max, c.source_file);
+  require_drive_resolved(c, out.time_step.dt);
   for (const auto& s : out.setups) {
     dem::ParticleBed bed = dem::make_bed(s, c.run.gravity);
     out.fills.push_back(dem::fill_cavity(bed, s.radii, s.density, s.fill,

@@ -97,6 +97,10 @@ double max_drive_velocity(const config::CaseConfig& c, const std::vector<dem::Da
 
 // Steps of a drive point that is steady after two blocks (for progress and the run-time
 // estimate), and of one that runs to max_cycles.
+// Refuses drive frequencies (structure.motion and its extra terms) that a step of dt seconds does
+// not resolve (dem::require_steps_per_cycle).
+void require_drive_resolved(const config::CaseConfig& c, double dt);
+
 std::uint64_t drive_point_steps(double dt, const DrivePoint& p, const IsolatedDamperOptions& options);
 std::uint64_t drive_point_max_steps(double dt, const DrivePoint& p, const IsolatedDamperOptions& options);
 

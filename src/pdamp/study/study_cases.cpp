@@ -53,11 +53,18 @@ std::vector<StudyCase> expand_study(const config::CaseConfig& c) {
   if (c.excitation.amplitudes.size() > 1) axes.emplace_back("amplitude", c.excitation.amplitudes);
   std::size_t total = 1;
   for (const auto& a : axes) total *= a.second.size();
+  // Each case holds the base configuration without the study's lists and the resolved text (both
+  // as long as the lists): memory linear in the number of cases, not quadratic.
+  config::CaseConfig base = c;
+  base.study.parameters.clear();
+  base.resolved_toml.clear();
+  if (base.excitation.amplitudes.size() > 1) base.excitation.amplitudes = {base.excitation.amplitudes.front()};
   std::vector<StudyCase> cases;
+  cases.reserve(total);
   for (std::size_t k = 0; k < total; ++k) {
     StudyCase sc;
     sc.index = k;
-    sc.config = c;
+    sc.config = base;
     // Mixed-radix digits of k, the last axis fastest.
     std::size_t rest = k;
     std::vector<std::size_t> digit(axes.size());

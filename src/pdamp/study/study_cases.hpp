@@ -16,7 +16,7 @@ namespace pdamp::study {
 struct StudyCase {
   std::size_t index = 0;
   std::vector<std::pair<std::string, double>> values;  // the varied parameters of this case
-  config::CaseConfig config;                           // with them applied
+  config::CaseConfig config;  // with them applied; without the study lists and resolved_toml (see c)
   double amplitude = 0.0;                              // of the excitation
 };
 
