@@ -147,6 +147,7 @@ struct ParticleConfig {
   std::optional<double> fill_ratio;
   double packing_fraction = 0.6;
   enum class Fill { Poured, Lattice } fill = Fill::Poured;  // how the cavity is filled
+  std::string origin;  // "file:line: damper[i].particles", for later messages
 };
 
 struct ContactConfig {

@@ -140,6 +140,8 @@ std::vector<DamperConfig> read_dampers(const Section& root) {
 
     const Section p = d.table("particles");
     auto& pc = dc.particles;
+    pc.origin = p.location("diameter");
+    pc.origin.resize(pc.origin.size() - std::string_view(".diameter").size());
     pc.diameter = p.real("diameter");
     pc.diameter_spread = p.real("diameter_spread");
     pc.density = p.real("density");

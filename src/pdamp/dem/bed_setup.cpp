@@ -34,8 +34,10 @@ DamperSetup make_damper_setup(const config::DamperConfig& d, std::size_t index, 
   const double smallest_extent = 2.0 * std::min({s.geometry.half_extent().x, s.geometry.half_extent().y,
                                                  s.geometry.half_extent().z});
   if (d_max >= smallest_extent)
-    throw InputError(fmt::format("{}.particles.diameter: {:.4g} m spheres do not fit in the cavity ({})",
-                                 s.name, d_max, s.geometry.describe()));
+    throw InputError(fmt::format("{}.diameter: {:.4g} m spheres do not fit in the cavity ({}); allowed: a largest "
+                                 "diameter below the cavity's smallest dimension, {:.4g} m",
+                                 p.origin.empty() ? s.name + ".particles" : p.origin, d_max, s.geometry.describe(),
+                                 smallest_extent));
   s.density = p.density;
   s.fill = p.fill == config::ParticleConfig::Fill::Lattice ? FillMethod::Lattice : FillMethod::Poured;
   s.particle_material = {p.youngs_modulus, p.poisson_ratio};

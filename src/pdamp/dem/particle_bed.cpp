@@ -230,6 +230,17 @@ void ParticleBed::kick(double h) {
 SimulationError ParticleBed::lost_particle(std::size_t i) const {
   const Particles& p = particles_;
   const Vec3 local = pose_.to_local(p.position[i]);
+  const Vec3 x = p.position[i];
+  if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z) || !std::isfinite(pose_.center.x) ||
+      !std::isfinite(pose_.center.y) || !std::isfinite(pose_.center.z))
+    // Not a particle that flew out: the state overflowed (a force or acceleration beyond double
+    // range), which only extreme inputs produce.
+    return SimulationError(fmt::format(
+        "particle {} of the cavity ({}) has a non-finite position at step {} (cavity centre ({:.6g}, {:.6g}, "
+        "{:.6g}) m): the state overflowed; the inputs are outside what double precision can simulate (check "
+        "this damper's density, diameter, Young's modulus, cavity centre and size, and the drive amplitude and "
+        "frequency for extreme values)",
+        i, geometry_.describe(), steps_, pose_.center.x, pose_.center.y, pose_.center.z));
   return SimulationError(fmt::format(
       "particle {} left its cavity ({}) at step {}: position ({:.6g}, {:.6g}, {:.6g}) m, cavity-local "
       "({:.6g}, {:.6g}, {:.6g}) m; the time step is probably too large for the impact speeds",

@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <thread>
 
+#include <unistd.h>
+
+#include "pdamp/dem/cavity_overlap.hpp"
 #include "pdamp/core/progress.hpp"
 #include "pdamp/coupling/coupled_structure.hpp"
 #include "pdamp/study/frequency_point.hpp"
@@ -24,18 +27,81 @@ std::string seed_list(const config::RunConfig& run) {
   return fmt::format("{}", fmt::join(seeds, ", "));
 }
 
-// Particle-steps per second of one bed, from a short timed trial (200 steps) after the freshly
-// inserted bed has fallen into contact (up to 30 ms, at most 20000 steps, untimed).
+// The trial that measures the speed is bounded in size and time whatever the case asks for: at
+// most kTrialSpheres spheres (trial_setup; the rate per particle-step hardly depends on the count,
+// the cost of a step being linear in it), a fall into contact of at most
+// 30 ms simulated, 20000 steps or 2 s of wall time, then 200 timed steps or 2 s. `pdamp check` on
+// 5e7 spheres took minutes and gigabytes when the whole bed was built.
+constexpr std::size_t kTrialSpheres = 4000;
+constexpr double kTrialWallSeconds = 2.0;
+
+// Memory of a run: a sphere costs about kBytesPerSphere while it is stepped (its arrays, the
+// neighbour list with its contact histories, the cell grid), measured as the growth of the peak
+// resident size from 5 000 to 20 000 spheres (1.55 kB a sphere, release build); every worker
+// thread steps its own copy of the bed.
+constexpr double kBytesPerSphere = 1600.0;
+constexpr double kBaseBytes = 16.0e6;
+
+// The damper as the trial builds it: at most kTrialSpheres of its spheres in its cavity scaled
+// down by the same volume ratio, so that the trial bed has the real one's fill fraction (and the
+// lattice the spheres are inserted on is small: for 1e6 spheres, building it took minutes). A
+// dimension is not scaled below three of the largest spheres; the count then shrinks with the
+// volume instead.
+dem::DamperSetup trial_setup(const dem::DamperSetup& d) {
+  if (d.radii.size() <= kTrialSpheres) return d;
+  dem::DamperSetup t;  // every field but the radii (5e7 of them are 400 MB)
+  t.name = d.name;
+  t.rest_center = d.rest_center;
+  t.rest_rotation = d.rest_rotation;
+  t.density = d.density;
+  t.particle_material = d.particle_material;
+  t.wall_material = d.wall_material;
+  t.contacts = d.contacts;
+  t.fill = d.fill;
+  const double d_max = 2.0 * *std::max_element(d.radii.begin(), d.radii.end());
+  const double s = std::cbrt(static_cast<double>(kTrialSpheres) / static_cast<double>(d.radii.size()));
+  const Vec3 h = d.geometry.half_extent();
+  auto scaled = [&](double x) { return std::max(x * s, std::min(x, 1.5 * d_max)); };
+  const Vec3 h2{scaled(h.x), scaled(h.y), scaled(h.z)};
+  t.geometry = d.geometry.shape() == dem::CavityShape::Box ? dem::CavityGeometry::box(2.0 * h2)
+                                                            : dem::CavityGeometry::cylinder(2.0 * h2.x, 2.0 * h2.z);
+  const double ratio = t.geometry.volume() / d.geometry.volume();
+  const auto n = static_cast<std::size_t>(std::min(static_cast<double>(kTrialSpheres),
+                                                   std::floor(ratio * static_cast<double>(d.radii.size()))));
+  t.radii.assign(d.radii.begin(), d.radii.begin() + static_cast<std::ptrdiff_t>(std::max<std::size_t>(n, 1)));
+  t.requested_count = t.radii.size();
+  return t;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Particle-steps per second of one bed, from a short timed trial after the freshly inserted bed
+// has fallen into contact (untimed); both phases bounded as above.
 double trial_rate(dem::ParticleBed& bed, double dt) {
   if (bed.particles().size() == 0) return 0.0;
   bed.prepare(bed.pose(), dt);
   const auto fall = static_cast<int>(std::min(20000.0, 0.03 / dt));
-  for (int k = 0; k < fall; ++k) bed.step(dt, bed.pose());
+  const auto t_fall = std::chrono::steady_clock::now();
+  for (int k = 0; k < fall && (k % 64 != 0 || seconds_since(t_fall) < kTrialWallSeconds); ++k) bed.step(dt, bed.pose());
   const auto t0 = std::chrono::steady_clock::now();
-  const int n = 200;
-  for (int k = 0; k < n; ++k) bed.step(dt, bed.pose());
-  const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  int n = 0;
+  for (; n < 200 && (n % 16 != 0 || seconds_since(t0) < kTrialWallSeconds); ++n) bed.step(dt, bed.pose());
+  const double sec = seconds_since(t0);
   return sec > 0 ? static_cast<double>(n) * static_cast<double>(bed.particles().size()) / sec : 0.0;
+}
+
+// "about 1.2 GB of memory (...)", with a warning when above this machine's memory.
+std::string memory_line(std::size_t largest_bed, std::size_t workers) {
+  const double bytes = kBaseBytes + kBytesPerSphere * static_cast<double>(largest_bed) * static_cast<double>(workers);
+  const double phys = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+  std::string s = fmt::format("peak memory about {:.3g} GB ({} spheres in the largest case x {} worker(s) x {:.2g} kB a "
+                              "sphere)",
+                              bytes * 1e-9, largest_bed, workers, kBytesPerSphere * 1e-3);
+  if (phys > 0 && bytes > phys)
+    s += fmt::format(" -- WARNING: more than this machine's {:.3g} GB; lower run.jobs or the sphere count", phys * 1e-9);
+  return s + "\n";
 }
 
 std::string check_coupled(const config::CaseConfig& c) {
@@ -55,12 +121,14 @@ std::string check_coupled(const config::CaseConfig& c) {
                    c.sweep.mode == config::SweepConfig::Mode::Independent ? "independent points" : "continuation sweep",
                    c.responses.size());
   const SteadyStateRule rule = steady_state_rule(c.sweep);
-  double particle_steps = 0.0, particle_steps_max = 0.0, rate = 0.0;
+  double particle_steps = 0.0, particle_steps_max = 0.0, rate = 0.0, settle_particle_steps = 0.0;
+  std::size_t largest_case = 0;
   for (const auto& sc : cases) {
     Rng rng(c.run.seed);
     std::vector<dem::DamperSetup> setups;
     for (std::size_t k = 0; k < sc.config.dampers.size(); ++k)
       setups.push_back(dem::make_damper_setup(sc.config.dampers[k], k, rng));
+    dem::require_separate_cavities(setups, sc.config.dampers);
     std::size_t n = 0;
     for (const auto& d : setups) {
       dem::require_capacity(d.geometry, d.radii, d.fill, fmt::format("{}: {}.particles (case {})", c.source_file, d.name, sc.index));
@@ -78,13 +146,14 @@ std::string check_coupled(const config::CaseConfig& c) {
     const double v_max = sc.config.run.max_impact_speed.value_or(dem::default_impact_speed(setups, v_cav, sc.config.run.gravity));
     const dem::TimeStepReport ts = dem::choose_time_step(sc.config.run, setups, v_max, c.source_file);
     for (double f : c.sweep.frequencies) dem::require_steps_per_cycle(ts.dt * sc.config.run.dem_substeps, f, c.sweep.origin);
-    std::uint64_t steps = 0;
-    double steps_max = 0.0;
+    double steps = 0.0, steps_max = 0.0;  // in double: a sum over 1e5 frequencies need not fit 64 bits
     for (double f : c.sweep.frequencies) {
-      steps += expected_point_steps(f, ts.dt, rule);
+      steps += static_cast<double>(expected_point_steps(f, ts.dt, rule));
       steps_max += std::ceil(rule.max_cycles) * std::ceil(1.0 / (f * ts.dt));
     }
-    particle_steps += static_cast<double>(steps * seeds) * static_cast<double>(n);
+    particle_steps += static_cast<double>(steps) * static_cast<double>(seeds) * static_cast<double>(n);
+    settle_particle_steps += std::ceil(sc.config.run.settle_time_limit / ts.dt) * static_cast<double>(seeds * n);
+    largest_case = std::max(largest_case, n);
     particle_steps_max += steps_max * static_cast<double>(seeds * n);
     std::string fills;
     for (const auto& d : setups)
@@ -96,9 +165,10 @@ std::string check_coupled(const config::CaseConfig& c) {
                      std::ceil(1.0 / (*std::min_element(c.sweep.frequencies.begin(), c.sweep.frequencies.end()) * ts.dt)));
     s += fills;
     if (rate == 0.0) {
-      dem::ParticleBed bed = dem::make_bed(setups[0], sc.config.run.gravity);
-      dem::insert_particles(bed, setups[0].radii, setups[0].density, sc.config.run.gravity, rng,
-                            fmt::format("{}: {}.particles", c.source_file, setups[0].name));
+      const dem::DamperSetup t = trial_setup(setups[0]);
+      dem::ParticleBed bed = dem::make_bed(t, sc.config.run.gravity);
+      dem::insert_particles(bed, t.radii, t.density, sc.config.run.gravity, rng,
+                            fmt::format("{}: {}.particles", c.source_file, t.name));
       rate = trial_rate(bed, ts.dt);
     }
   }
@@ -107,6 +177,14 @@ std::string check_coupled(const config::CaseConfig& c) {
   s += fmt::format("estimated run time on {} cores: about {} if every point is steady after two blocks, at most {} "
                    "(every point to sweep.max_cycles); {:.3g} particle-steps/s per core\n",
                    cores, Progress::format_duration(est / cores), Progress::format_duration(est_max / cores), rate);
+  // Filling and settling: each case and fill seed pours and settles its beds once, for at most
+  // run.settle_time_limit of simulated time each.
+  s += fmt::format("filling and settling: at most {:.0f} particle-steps in all (run.settle_time_limit = {:g} s per fill): "
+                   "at most {} on {} cores\n",
+                   settle_particle_steps, c.run.settle_time_limit,
+                   Progress::format_duration(rate > 0 ? settle_particle_steps / rate / cores : 0.0), cores);
+  const std::size_t jobs = c.run.jobs > 0 ? static_cast<std::size_t>(c.run.jobs) : cores;
+  s += memory_line(largest_case, std::max<std::size_t>(1, std::min(jobs, cases.size() * seeds)));
   return s;
 }
 
@@ -118,12 +196,13 @@ std::string check_case(const config::CaseConfig& c) {
   Rng rng(c.run.seed);
   std::vector<dem::DamperSetup> setups;
   for (std::size_t k = 0; k < c.dampers.size(); ++k) setups.push_back(dem::make_damper_setup(c.dampers[k], k, rng));
+  dem::require_separate_cavities(setups, c.dampers);
   const double v_drive = max_drive_velocity(c, setups);
   const double v_max = c.run.max_impact_speed.value_or(dem::default_impact_speed(setups, v_drive, c.run.gravity));
   const dem::TimeStepReport ts = dem::choose_time_step(c.run, setups, v_max, c.source_file);
   require_drive_resolved(c, ts.dt);
-  std::size_t particles = 0;
-  double trial_rate = 0.0;  // particle-steps per second
+  std::size_t particles = 0, largest_bed = 0;
+  double rate = 0.0;  // particle-steps per second
   for (const auto& d : setups) {
     double mass = 0.0;
     for (double r : d.radii) mass += d.density * 4.0 / 3.0 * 3.14159265358979323846 * r * r * r;
@@ -131,16 +210,18 @@ std::string check_case(const config::CaseConfig& c) {
                      d.geometry.volume(), d.radii.size(), mass);
     dem::require_capacity(d.geometry, d.radii, d.fill, fmt::format("{}: {}.particles", c.source_file, d.name));
     if (!d.radii.empty()) s += fmt::format("  {}\n", dem::describe_planned_fill(d.geometry, d.radii, d.fill));
-    dem::ParticleBed bed = dem::make_bed(d, c.run.gravity);
-    dem::insert_particles(bed, d.radii, d.density, c.run.gravity, rng, fmt::format("{}: {}.particles", c.source_file, d.name));
+    const dem::DamperSetup t = trial_setup(d);
+    dem::ParticleBed bed = dem::make_bed(t, c.run.gravity);
+    dem::insert_particles(bed, t.radii, t.density, c.run.gravity, rng, fmt::format("{}: {}.particles", c.source_file, d.name));
     particles += d.radii.size();
+    largest_bed = std::max(largest_bed, d.radii.size());
     if (!d.radii.empty()) {
       bed.prepare(bed.pose(), ts.dt);
       const auto t0 = std::chrono::steady_clock::now();
-      const int n = 200;
-      for (int k = 0; k < n; ++k) bed.step(ts.dt, bed.pose());
-      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      trial_rate = sec > 0 ? static_cast<double>(n) * static_cast<double>(d.radii.size()) / sec : 0.0;
+      int n = 0;
+      for (; n < 200 && (n % 16 != 0 || seconds_since(t0) < kTrialWallSeconds); ++n) bed.step(ts.dt, bed.pose());
+      const double sec = seconds_since(t0);
+      rate = sec > 0 ? static_cast<double>(n) * static_cast<double>(bed.particles().size()) / sec : 0.0;
     }
   }
   s += fmt::format("Rayleigh step {:.4g} s; Hertz contact duration {:.4g} s at {:.3g} m/s; dt {:.4g} s "
@@ -169,13 +250,22 @@ std::string check_case(const config::CaseConfig& c) {
                      points * seeds);
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     auto time = [&](double n) {
-      return trial_rate > 0 ? n * static_cast<double>(particles) / trial_rate : 0.0;
+      return rate > 0 ? n * static_cast<double>(particles) / rate : 0.0;
     };
     s += fmt::format("{:.0f} steps if every point is steady after two blocks, at most {:.0f}; estimated run time {} on one "
                      "core, about {} on {} cores, at most {} (settling not included)\n",
                      steps, steps_max, Progress::format_duration(time(steps)),
                      Progress::format_duration(time(steps) / cores), cores,
                      Progress::format_duration(time(steps_max) / cores));
+    // Filling and settling: every fill seed pours and settles its bed once, for at most
+    // run.settle_time_limit of simulated time (pouring batches included).
+    const double settle_steps = std::ceil(c.run.settle_time_limit / ts.dt);
+    s += fmt::format("filling and settling: at most {:.0f} steps per fill (run.settle_time_limit = {:g} s), x {} fill(s): "
+                     "at most {} on one core\n",
+                     settle_steps, c.run.settle_time_limit, seeds,
+                     Progress::format_duration(time(settle_steps * static_cast<double>(seeds))));
+    const std::size_t jobs = c.run.jobs > 0 ? static_cast<std::size_t>(c.run.jobs) : cores;
+    s += memory_line(largest_bed, std::max<std::size_t>(1, std::min(jobs, points * seeds)));
   }
   return s;
 }

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <thread>
 
+#include "pdamp/dem/cavity_overlap.hpp"
 #include "pdamp/core/parallel.hpp"
 #include "pdamp/core/progress.hpp"
 #include "pdamp/coupling/coupled_system.hpp"
@@ -92,6 +93,7 @@ FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions&
     Rng rng(run_seed[k]);
     for (std::size_t d = 0; d < cases[k].config.dampers.size(); ++d)
       prepared[k].setups.push_back(dem::make_damper_setup(cases[k].config.dampers[d], d, rng));
+    dem::require_separate_cavities(prepared[k].setups, cases[k].config.dampers);
     auto& slot = structures[cavity_scale_of(cases[k])];
     if (!slot)
       slot = std::make_unique<coupling::CoupledStructure>(

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "pdamp/dem/cavity_overlap.hpp"
 #include "pdamp/core/error.hpp"
 #include "pdamp/io/atomic_file.hpp"
 #include "pdamp/io/table.hpp"
@@ -67,6 +68,7 @@ PreparedDampers prepare_dampers(const config::CaseConfig& c) {
   out.fill_seed = c.run.seed;
   Rng rng(c.run.seed);
   for (std::size_t k = 0; k < c.dampers.size(); ++k) out.setups.push_back(dem::make_damper_setup(c.dampers[k], k, rng));
+  dem::require_separate_cavities(out.setups, c.dampers);
   const double v_max = c.run.max_impact_speed.value_or(
       dem::default_impact_speed(out.setups, max_drive_velocity(c, out.setups), c.run.gravity));
   out.time_step = dem::choose_time_step(c.run, out.setups, v_max, c.source_file);
