@@ -19,7 +19,7 @@ bad_input(retired_settle_cycles "retired_settle_cycles.toml:8: run.settle_cycles
 bad_input(negative_diameter "damper\\[0\\].particles.diameter: value -0.002 is out of range; allowed: \\(0, 1\\] m")
 bad_input(fill_ratio_range "particles.fill_ratio: value 1.5 is out of range; allowed: \\[0, 1\\]")
 bad_input(fill_ratio_too_full "damper\\[0\\].particles: 167 spheres fill 0.700 of the cavity .* more than a random packing holds \\(0.64\\); lower fill_ratio or count")
-bad_input(zero_density "particles.density: value 0 is out of range; allowed: \\(0, 100000\\] kg/m\\^3")
+bad_input(zero_density "particles.density: value 0 is out of range; allowed: \\[1, 100000\\] kg/m\\^3")
 bad_input(dt_above_limit "run.dt: time step 0.0001 s is unsafe; allowed: <= [0-9.e-]+ s")
 bad_input(cylinder_with_size "cavity.size: a cylinder cavity takes diameter and length")
 add_test(NAME smoke.bad_input.missing_file COMMAND bash ${expect} "no_such.toml: cannot open case file"
@@ -64,3 +64,23 @@ add_test(NAME smoke.check_fill_seeds_coupled
          COMMAND pdamp_cli check ${CMAKE_SOURCE_DIR}/examples/quickstart.toml --set run.fill_seeds=2)
 set_tests_properties(smoke.check_fill_seeds_coupled PROPERTIES LABELS smoke
                      PASS_REGULAR_EXPRESSION "3 case\\(s\\) x 2 fill seed\\(s\\) \\(1, 2\\) = 6 runs")
+
+# Hardened input paths (each once an internal error, a silent zero or a wrong message).
+bad_input(overlapping_dampers "overlapping_dampers.toml:9: damper\\[1\\].cavity.center: the cavity of damper\\[1\\] overlaps that of damper\\[0\\]")
+bad_input(drive_too_fast "structure.motion.frequency: 50000 Hz gives [0-9.]+ steps per cycle .*allowed: at least 20 steps per cycle")
+bad_input(structure_density_near_zero "structure.material.density: value 1e-10 is out of range; allowed: \\[1, 100000\\] kg/m\\^3")
+bad_input(long_control_key "long_control_key.toml:5: unknown key 'structure.bad\\\\n\\\\x1b\\[2Jkkk")
+function(bad_set name pattern setting)
+  add_test(NAME smoke.bad_input.${name} COMMAND bash ${expect} "${pattern}" $<TARGET_FILE:pdamp_cli> check
+           ${CMAKE_SOURCE_DIR}/examples/isolated_damper.toml --set "${setting}")
+  set_tests_properties(smoke.bad_input.${name} PROPERTIES LABELS smoke)
+endfunction()
+bad_set(set_index_not_a_number "--set 'damper\\[x\\].particles.count=3': the index in \\[...\\] must be a whole number" "damper[x].particles.count=3")
+bad_set(cavity_centre_huge "damper\\[0\\].cavity.center: value 1e\\+300 is out of range; allowed: \\[-10000, 10000\\] m" "damper[0].cavity.center=[1e300, 0, 0]")
+bad_set(density_denormal "damper\\[0\\].particles.density: value 5e-324 is out of range; allowed: \\[1, 100000\\]" "damper[0].particles.density=5e-324")
+bad_set(seed_above_range "run.seed: value 9000000000000000001 is out of range; allowed: \\[0, 9e\\+18\\]" "run.seed=9000000000000000001")
+# Error lines are at most 300 bytes, whatever is echoed.
+add_test(NAME smoke.error_line_bounded
+         COMMAND bash -c "line=$($0 check $1 2>&1 >/dev/null); test $? -ne 0 && test \${#line} -le 300 && test \${#line} -ge 200"
+         $<TARGET_FILE:pdamp_cli> ${bad}/long_control_key.toml)
+set_tests_properties(smoke.error_line_bounded PROPERTIES LABELS smoke)

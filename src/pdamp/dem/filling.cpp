@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 
@@ -135,11 +136,31 @@ void insert_particles(ParticleBed& bed, const std::vector<double>& radii, double
 FillReport fill_cavity(ParticleBed& bed, const std::vector<double>& radii, double density, FillMethod method,
                        const SettleSettings& settings, Rng& rng, const std::string& where) {
   PourReport pour;
-  if (method == FillMethod::Poured)
-    pour = pour_particles(bed, radii, density, settings.dt, settings.time_limit, rng, where);
+  auto last = std::chrono::steady_clock::now();
+  auto due = [&] {  // at most one status line every 2 s
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last).count() < 2.0) return false;
+    last = now;
+    return true;
+  };
+  if (method == FillMethod::Poured) {
+    std::function<void(std::size_t, std::size_t, double)> on_batch;
+    if (settings.report)
+      on_batch = [&](std::size_t placed, std::size_t batches, double t) {
+        if (due())
+          settings.report(fmt::format("{}: poured {} of {} spheres ({} batch(es), {:.3g} s simulated)", where, placed,
+                                      radii.size(), batches, t));
+      };
+    pour = pour_particles(bed, radii, density, settings.dt, settings.time_limit, rng, where, on_batch);
+  }
   else
     insert_particles(bed, radii, density, bed.gravity(), rng, where);
-  FillReport r = settle(bed, settings);
+  SettleSettings s = settings;
+  if (settings.report)
+    s.report = [&](const std::string& line) {
+      if (due()) settings.report(fmt::format("{}: {}", where, line));
+    };
+  FillReport r = settle(bed, s);
   r.method = method;
   r.batches = pour.batches;
   r.auxiliary_gravity = pour.auxiliary_gravity;
@@ -174,6 +195,10 @@ FillReport settle(ParticleBed& bed, const SettleSettings& s) {
       const EnergyState e = bed.energy_state();
       r.final_kinetic_ratio = (e.kinetic_translational + e.kinetic_rotational) / scale;
       settled = r.final_kinetic_ratio < s.kinetic_tolerance;
+      if (s.report)
+        s.report(fmt::format("settling, {:.3g} s of at most {:g} s simulated, kinetic energy {:.2g} N m g d (settled "
+                             "below {:g})",
+                             static_cast<double>(k) * s.dt, s.time_limit, r.final_kinetic_ratio, s.kinetic_tolerance));
     }
   }
   r.settled = settled;

@@ -23,6 +23,7 @@
 //   for FCC, 0.35-0.45 local and near 0 global for a random packing) and the largest overlap
 //   relative to the radius.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,9 @@ struct SettleSettings {
   double dt = 0.0;
   double time_limit = 2.0;
   double kinetic_tolerance = 1e-6;
+  // Progress of a long fill: called with one status line (spheres poured, simulated time of the
+  // settling and its kinetic energy) at most every 2 s of wall time; empty: silent.
+  std::function<void(const std::string&)> report;
 };
 
 // Fills the (empty) bed's cavity with `method` and settles it: the one way the studies fill.

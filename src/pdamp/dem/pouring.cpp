@@ -130,7 +130,8 @@ void relax_to_rest(ParticleBed& bed, double dt, int steps) {
 }
 
 PourReport pour_particles(ParticleBed& bed, const std::vector<double>& radii, double density, double dt,
-                          double time_limit, Rng& rng, const std::string& where) {
+                          double time_limit, Rng& rng, const std::string& where,
+                          const std::function<void(std::size_t, std::size_t, double)>& on_batch) {
   PourReport report;
   if (radii.empty()) return report;
   if (bed.particles().size() != 0) throw Error("pour_particles: the bed must be empty");
@@ -179,6 +180,7 @@ PourReport pour_particles(ParticleBed& bed, const std::vector<double>& radii, do
     const std::uint64_t steps = settle_batch(work, pour_dt, fall_time, time_limit);
     report.steps += steps;
     report.time += static_cast<double>(steps) * pour_dt;
+    if (on_batch) on_batch(placed, report.batches, report.time);
   }
   copy_in_cell_order(work, bed, 2.0 * r_max, density, report.auxiliary_gravity || s < 1.0);
   if (s < 1.0) {

@@ -35,6 +35,7 @@
 // close in space are close in memory, which the contact loops rely on for speed.
 // Randomness comes only from `rng` (serial, repeatable for a seed). Units: SI.
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -65,7 +66,9 @@ inline constexpr int kRelaxSteps = 2000;
 // velocities and spins are set to zero after every step in which sum F.v + T.w < 0.
 void relax_to_rest(ParticleBed& bed, double dt, int steps);
 
+// `on_batch(placed, batches, simulated_time)` is called after every batch (progress; may be empty).
 PourReport pour_particles(ParticleBed& bed, const std::vector<double>& radii, double density, double dt,
-                          double time_limit, Rng& rng, const std::string& where);
+                          double time_limit, Rng& rng, const std::string& where,
+                          const std::function<void(std::size_t, std::size_t, double)>& on_batch = {});
 
 }  // namespace pdamp::dem

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 
 #include "pdamp/core/parallel.hpp"
@@ -15,6 +16,14 @@
 #include "pdamp/study/study_cases.hpp"
 
 namespace pdamp::study {
+
+namespace {
+// Status lines of long fills on stderr (none with --quiet).
+std::function<void(const std::string&)> fill_report(bool quiet) {
+  if (quiet) return {};
+  return [](const std::string& line) { std::fprintf(stderr, "pdamp: filling %s\n", line.c_str()); };
+}
+}  // namespace
 
 namespace {
 
@@ -110,7 +119,7 @@ DamperStudyResult run_damper_study(const config::CaseConfig& c, const DamperStud
   parallel_for(seeds.size(), std::min<int>(jobs_max, static_cast<int>(seeds.size())), [&](std::size_t s) {
     config::CaseConfig cs = c;
     cs.run.seed = seeds[s];
-    r.prepared[s] = prepare_dampers(cs);
+    r.prepared[s] = prepare_dampers(cs, fill_report(options.quiet));
   });
   if (!options.quiet) std::fputs(describe_prepared(c, r.prepared).c_str(), stderr);
   const auto points = drive_points(c);

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -139,10 +140,12 @@ FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions&
     Rng rng(run_seed[k] + 1);
     for (const auto& s : pc.setups) {
       dem::ParticleBed bed = dem::make_bed(s, sc.config.run.gravity);
-      cr.fills.push_back(dem::fill_cavity(
-          bed, s.radii, s.density, s.fill,
-          {cr.time_step.dt, sc.config.run.settle_time_limit, sc.config.run.settle_kinetic_tolerance}, rng,
-          fmt::format("{}: {}.particles", c.source_file, s.name)));
+      dem::SettleSettings settle{cr.time_step.dt, sc.config.run.settle_time_limit,
+                                 sc.config.run.settle_kinetic_tolerance, {}};
+      if (!options.quiet)  // status lines of long fills
+        settle.report = [](const std::string& line) { std::fprintf(stderr, "pdamp: filling %s\n", line.c_str()); };
+      cr.fills.push_back(dem::fill_cavity(bed, s.radii, s.density, s.fill, settle, rng,
+                                          fmt::format("{}: {}.particles (case {})", c.source_file, s.name, k)));
       cr.particles += cr.fills.back().count;
       cr.particle_mass += cr.fills.back().particle_mass;
       pc.beds.push_back(std::move(bed));

@@ -63,7 +63,7 @@ void require_drive_resolved(const config::CaseConfig& c, double dt) {
   for (const auto& t : c.structure.prescribed.extra_terms) dem::require_steps_per_cycle(dt, t.frequency, where + ".extra.frequency");
 }
 
-PreparedDampers prepare_dampers(const config::CaseConfig& c) {
+PreparedDampers prepare_dampers(const config::CaseConfig& c, const std::function<void(const std::string&)>& report) {
   PreparedDampers out;
   out.fill_seed = c.run.seed;
   Rng rng(c.run.seed);
@@ -75,9 +75,9 @@ PreparedDampers prepare_dampers(const config::CaseConfig& c) {
   require_drive_resolved(c, out.time_step.dt);
   for (const auto& s : out.setups) {
     dem::ParticleBed bed = dem::make_bed(s, c.run.gravity);
-    out.fills.push_back(dem::fill_cavity(bed, s.radii, s.density, s.fill,
-                                         {out.time_step.dt, c.run.settle_time_limit, c.run.settle_kinetic_tolerance},
-                                         rng, fmt::format("{}: {}.particles", c.source_file, s.name)));
+    dem::SettleSettings settle{out.time_step.dt, c.run.settle_time_limit, c.run.settle_kinetic_tolerance, report};
+    out.fills.push_back(dem::fill_cavity(bed, s.radii, s.density, s.fill, settle, rng,
+                                         fmt::format("{}: {}.particles (fill seed {})", c.source_file, s.name, c.run.seed)));
     out.particle_mass += out.fills.back().particle_mass;
     out.beds.push_back(std::move(bed));
   }

@@ -84,7 +84,8 @@ struct PreparedDampers {
 
 // Fill and settle every damper of the case with the fill seed run.seed, choose and check the
 // time step.
-PreparedDampers prepare_dampers(const config::CaseConfig& c);
+// `report`, when given, receives status lines of long fills (dem::SettleSettings::report).
+PreparedDampers prepare_dampers(const config::CaseConfig& c, const std::function<void(const std::string&)>& report = {});
 
 // Run one drive point from the settled state. `on_steps` is told of progress (steps done).
 DamperPointResult run_drive_point(const PreparedDampers& prepared, const config::CaseConfig& c, const DrivePoint& p,
