@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The one list of Debian 12 packages pdamp needs to build, test, plot and benchmark.
-# Usage: sudo scripts/install-deps.sh [--peers]   (--peers adds the DEM/FE peers for comparisons)
+# Usage: sudo scripts/install-deps.sh [--peers] [--fuzz]
+#   --peers adds the DEM/FE peers for comparisons; --fuzz adds clang, for the libFuzzer binaries
+#   (-DPDAMP_FUZZ=ON, docs/fuzzing.md; the mutation driver of the unit tests needs no clang).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
@@ -9,7 +11,14 @@ packages=(
   python3 python3-matplotlib python3-numpy
 )
 peers=(liggghts calculix-ccx)
-if [[ "${1:-}" == "--peers" ]]; then packages+=("${peers[@]}"); fi
+fuzz=(clang)
+for arg in "$@"; do
+  case "$arg" in
+    --peers) packages+=("${peers[@]}") ;;
+    --fuzz) packages+=("${fuzz[@]}") ;;
+    *) echo "install-deps.sh: unknown option $arg (known: --peers --fuzz)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
