@@ -9,6 +9,9 @@
 # docs/fuzzing.md says how to run either for long.
 set(PDAMP_FUZZ_UNIT_RUNS 3000 CACHE STRING "Executions of each fuzz target in its unit test")
 
+# Every fuzz program, to build them in one go (.ci/sanitize).
+add_custom_target(pdamp_fuzz_all)
+
 add_library(pdamp_fuzz_driver OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/mutation_driver.cpp)
 target_link_libraries(pdamp_fuzz_driver PRIVATE pdamp_warnings Threads::Threads)
 
@@ -25,6 +28,7 @@ function(pdamp_add_fuzz_target name source)
   add_executable(fuzz_${name} ${source} $<TARGET_OBJECTS:pdamp_fuzz_driver>)
   target_link_libraries(fuzz_${name} PRIVATE pdamp pdamp_warnings Threads::Threads)
   set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+  add_dependencies(pdamp_fuzz_all fuzz_${name})
   if(PDAMP_BUILD_TESTS)
     set(artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name})
     add_test(NAME fuzz.${name}
@@ -37,6 +41,7 @@ function(pdamp_add_fuzz_target name source)
     target_link_libraries(fuzz_${name}_libfuzzer PRIVATE pdamp pdamp_warnings)
     target_link_options(fuzz_${name}_libfuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
     set_target_properties(fuzz_${name}_libfuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+    add_dependencies(pdamp_fuzz_all fuzz_${name}_libfuzzer)
   endif()
 endfunction()
 

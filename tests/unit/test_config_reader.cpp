@@ -74,7 +74,7 @@ TEST(ConfigReader, NegativeDiameterIsOutOfRange) {
 TEST(ConfigReader, ZeroDensityIsOutOfRange) {
   const auto e = error_of(replace(kGood, "density = 7800.0", "density = 0.0"));
   EXPECT_NE(e.find("particles.density"), std::string::npos) << e;
-  EXPECT_NE(e.find("(0, 100000] kg/m^3"), std::string::npos) << e;
+  EXPECT_NE(e.find("[1, 100000] kg/m^3"), std::string::npos) << e;
 }
 
 TEST(ConfigReader, WrongTypeIsReported) {
