@@ -84,3 +84,7 @@ add_test(NAME smoke.error_line_bounded
          COMMAND bash -c "line=$($0 check $1 2>&1 >/dev/null); test $? -ne 0 && test \${#line} -le 300 && test \${#line} -ge 200"
          $<TARGET_FILE:pdamp_cli> ${bad}/long_control_key.toml)
 set_tests_properties(smoke.error_line_bounded PROPERTIES LABELS smoke)
+# A response point on the clamp (zero response everywhere): check hung in the peak search.
+add_test(NAME smoke.check_response_on_clamp
+         COMMAND pdamp_cli check ${CMAKE_SOURCE_DIR}/examples/blade_study.toml --set "response[0].point=[1e-300, 0.0, 0.0]")
+set_tests_properties(smoke.check_response_on_clamp PROPERTIES LABELS smoke TIMEOUT 60 PASS_REGULAR_EXPRESSION "valid")

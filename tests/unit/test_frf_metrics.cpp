@@ -51,5 +51,20 @@ TEST(ExactPeakMetrics, PeakAtTheBandEndIsSaidSo) {
   EXPECT_TRUE(std::isnan(m.damping_ratio));
 }
 
+// A response point on a clamp answers zero at every frequency: `pdamp check` hung here (the
+// half-power search read f[-1] and bisected a bracket near zero forever).
+TEST(ExactPeakMetrics, ZeroResponseEndsUnresolved) {
+  const study::PeakMetrics m = study::exact_peak_metrics([](double) { return 0.0; }, 10.0, 80.0, {40.0});
+  EXPECT_FALSE(m.resolved);
+  EXPECT_EQ(m.amplitude, 0.0);
+  EXPECT_TRUE(std::isnan(m.damping_ratio));
+  // A tiny but non-zero response (1e-300 m/N: the point a hair off the clamp) ends as well.
+  const double w1 = 2 * M_PI * 40.0;
+  const auto h = [&](double f) { return 1e-300 * std::abs(fem::modal_receptance(w1, 0.01, 2 * M_PI * f)); };
+  const study::PeakMetrics t = study::exact_peak_metrics(h, 10.0, 80.0, {40.0});
+  EXPECT_TRUE(t.interior);
+  EXPECT_NEAR(t.frequency, 40.0 * std::sqrt(1 - 2 * 0.01 * 0.01), 1e-3);  // the receptance's peak
+}
+
 }  // namespace
 }  // namespace pdamp

@@ -60,7 +60,9 @@ constexpr double kRelativeWidth = 1e-12;
 double golden_maximum(const std::function<double(double)>& g, double a, double b) {
   const double r = (std::sqrt(5.0) - 1.0) / 2.0;
   double x1 = b - r * (b - a), x2 = a + r * (b - a), g1 = g(x1), g2 = g(x2);
-  while (b - a > kRelativeWidth * std::max(std::abs(a), std::abs(b))) {
+  // At most 400 steps (each shrinks the bracket by 0.618: 400 span any two doubles): the width test
+  // alone never ends for brackets near zero, where kRelativeWidth times the bound underflows.
+  for (int it = 0; it < 400 && b - a > kRelativeWidth * std::max(std::abs(a), std::abs(b)); ++it) {
     if (g1 < g2) {
       a = x1, x1 = x2, g1 = g2, x2 = a + r * (b - a), g2 = g(x2);
     } else {
@@ -72,7 +74,9 @@ double golden_maximum(const std::function<double(double)>& g, double a, double b
 
 // Bisection for g(x) = level between `inside` (g > level) and `outside` (g <= level).
 double bisect_level(const std::function<double(double)>& g, double level, double inside, double outside) {
-  while (std::abs(outside - inside) > kRelativeWidth * std::max(std::abs(inside), std::abs(outside))) {
+  // At most 2100 halvings (the bracket spans at most the doubles' 2098 binary orders), as above.
+  for (int it = 0;
+       it < 2100 && std::abs(outside - inside) > kRelativeWidth * std::max(std::abs(inside), std::abs(outside)); ++it) {
     const double m = 0.5 * (inside + outside);
     (g(m) > level ? inside : outside) = m;
   }
@@ -101,7 +105,9 @@ PeakMetrics exact_peak_metrics(const std::function<double(double)>& amplitude, d
   std::size_t lo = k, hi = k;
   while (lo > 0 && a[lo] > level) --lo;
   while (hi + 1 < f.size() && a[hi] > level) ++hi;
-  const bool low = a[lo] <= level, high = a[hi] <= level;
+  // A crossing strictly on each side of the peak; none when the response is zero everywhere (a
+  // response point on a clamp), where lo = hi = k and a[k] <= level.
+  const bool low = lo < k && a[lo] <= level, high = hi > k && a[hi] <= level;
   if (low) m.half_power_low = bisect_level(amplitude, level, f[lo + 1], f[lo]);
   if (high) m.half_power_high = bisect_level(amplitude, level, f[hi - 1], f[hi]);
   m.resolved = m.interior && low && high;
