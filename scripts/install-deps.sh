@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The one list of Debian 12 packages pdamp needs to build, test, plot and benchmark.
-# Usage: sudo scripts/install-deps.sh [--peers]   (--peers adds the DEM/FE peers for comparisons
-# and gmsh, which regenerates the committed meshes of tests/data/gmsh and examples/blade_mesh)
+# Usage: sudo scripts/install-deps.sh [--peers] [--fuzz]
+#   --peers adds the DEM/FE peers for comparisons and gmsh (which regenerates the committed meshes of
+#   tests/data/gmsh and examples/blade_mesh); --fuzz adds clang, for the libFuzzer binaries
+#   (-DPDAMP_FUZZ=ON, docs/fuzzing.md; the mutation driver of the unit tests needs no clang).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
@@ -10,7 +12,14 @@ packages=(
   python3 python3-matplotlib python3-numpy
 )
 peers=(liggghts calculix-ccx gmsh)
-if [[ "${1:-}" == "--peers" ]]; then packages+=("${peers[@]}"); fi
+fuzz=(clang)
+for arg in "$@"; do
+  case "$arg" in
+    --peers) packages+=("${peers[@]}") ;;
+    --fuzz) packages+=("${fuzz[@]}") ;;
+    *) echo "install-deps.sh: unknown option $arg (known: --peers --fuzz)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

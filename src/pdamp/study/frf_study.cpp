@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -13,6 +14,7 @@
 #include <thread>
 
 #include "pdamp/core/error.hpp"
+#include "pdamp/dem/cavity_overlap.hpp"
 #include "pdamp/core/parallel.hpp"
 #include "pdamp/core/progress.hpp"
 #include "pdamp/coupling/coupled_system.hpp"
@@ -97,6 +99,7 @@ FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions&
     Rng rng(run_seed[k]);
     for (std::size_t d = 0; d < cases[k].config.dampers.size(); ++d)
       prepared[k].setups.push_back(dem::make_damper_setup(cases[k].config.dampers[d], d, rng));
+    dem::require_separate_cavities(prepared[k].setups, cases[k].config.dampers);
     auto& slot = structures[cavity_scale_of(cases[k])];
     if (!slot)
       slot = std::make_unique<coupling::CoupledStructure>(
@@ -138,13 +141,17 @@ FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions&
     const double v_max = sc.config.run.max_impact_speed.value_or(
         dem::default_impact_speed(pc.setups, v_cavity, sc.config.run.gravity));
     cr.time_step = dem::choose_time_step(sc.config.run, pc.setups, v_max, c.source_file);
+    for (double f : c.sweep.frequencies)  // the structure's step: dem_substeps DEM steps
+      dem::require_steps_per_cycle(cr.time_step.dt * sc.config.run.dem_substeps, f, c.sweep.origin);
     Rng rng(run_seed[k] + 1);
     for (const auto& s : pc.setups) {
       dem::ParticleBed bed = dem::make_bed(s, sc.config.run.gravity);
-      cr.fills.push_back(dem::fill_cavity(
-          bed, s.radii, s.density, s.fill,
-          {cr.time_step.dt, sc.config.run.settle_time_limit, sc.config.run.settle_kinetic_tolerance}, rng,
-          fmt::format("{}: {}.particles", c.source_file, s.name)));
+      dem::SettleSettings settle{cr.time_step.dt, sc.config.run.settle_time_limit,
+                                 sc.config.run.settle_kinetic_tolerance, {}};
+      if (!options.quiet)  // status lines of long fills
+        settle.report = [](const std::string& line) { std::fprintf(stderr, "pdamp: filling %s\n", line.c_str()); };
+      cr.fills.push_back(dem::fill_cavity(bed, s.radii, s.density, s.fill, settle, rng,
+                                          fmt::format("{}: {}.particles (case {})", c.source_file, s.name, k)));
       cr.particles += cr.fills.back().count;
       cr.particle_mass += cr.fills.back().particle_mass;
       pc.beds.push_back(std::move(bed));

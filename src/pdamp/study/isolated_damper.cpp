@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "pdamp/dem/cavity_overlap.hpp"
 #include "pdamp/core/error.hpp"
 #include "pdamp/io/atomic_file.hpp"
 #include "pdamp/io/table.hpp"
@@ -55,19 +56,28 @@ std::uint64_t warmup_cycles(const SteadyStateRule& rule) {
 
 }  // namespace
 
-PreparedDampers prepare_dampers(const config::CaseConfig& c) {
+void require_drive_resolved(const config::CaseConfig& c, double dt) {
+  if (!(dt > 0)) return;
+  const std::string where = fmt::format("{}: structure.motion", c.source_file);
+  for (double f : c.structure.prescribed.frequencies) dem::require_steps_per_cycle(dt, f, where + ".frequency");
+  for (const auto& t : c.structure.prescribed.extra_terms) dem::require_steps_per_cycle(dt, t.frequency, where + ".extra.frequency");
+}
+
+PreparedDampers prepare_dampers(const config::CaseConfig& c, const std::function<void(const std::string&)>& report) {
   PreparedDampers out;
   out.fill_seed = c.run.seed;
   Rng rng(c.run.seed);
   for (std::size_t k = 0; k < c.dampers.size(); ++k) out.setups.push_back(dem::make_damper_setup(c.dampers[k], k, rng));
+  dem::require_separate_cavities(out.setups, c.dampers);
   const double v_max = c.run.max_impact_speed.value_or(
       dem::default_impact_speed(out.setups, max_drive_velocity(c, out.setups), c.run.gravity));
   out.time_step = dem::choose_time_step(c.run, out.setups, v_max, c.source_file);
+  require_drive_resolved(c, out.time_step.dt);
   for (const auto& s : out.setups) {
     dem::ParticleBed bed = dem::make_bed(s, c.run.gravity);
-    out.fills.push_back(dem::fill_cavity(bed, s.radii, s.density, s.fill,
-                                         {out.time_step.dt, c.run.settle_time_limit, c.run.settle_kinetic_tolerance},
-                                         rng, fmt::format("{}: {}.particles", c.source_file, s.name)));
+    dem::SettleSettings settle{out.time_step.dt, c.run.settle_time_limit, c.run.settle_kinetic_tolerance, report};
+    out.fills.push_back(dem::fill_cavity(bed, s.radii, s.density, s.fill, settle, rng,
+                                         fmt::format("{}: {}.particles (fill seed {})", c.source_file, s.name, c.run.seed)));
     out.particle_mass += out.fills.back().particle_mass;
     out.beds.push_back(std::move(bed));
   }

@@ -84,7 +84,8 @@ struct PreparedDampers {
 
 // Fill and settle every damper of the case with the fill seed run.seed, choose and check the
 // time step.
-PreparedDampers prepare_dampers(const config::CaseConfig& c);
+// `report`, when given, receives status lines of long fills (dem::SettleSettings::report).
+PreparedDampers prepare_dampers(const config::CaseConfig& c, const std::function<void(const std::string&)>& report = {});
 
 // Run one drive point from the settled state. `on_steps` is told of progress (steps done).
 DamperPointResult run_drive_point(const PreparedDampers& prepared, const config::CaseConfig& c, const DrivePoint& p,
@@ -97,6 +98,10 @@ double max_drive_velocity(const config::CaseConfig& c, const std::vector<dem::Da
 
 // Steps of a drive point that is steady after two blocks (for progress and the run-time
 // estimate), and of one that runs to max_cycles.
+// Refuses drive frequencies (structure.motion and its extra terms) that a step of dt seconds does
+// not resolve (dem::require_steps_per_cycle).
+void require_drive_resolved(const config::CaseConfig& c, double dt);
+
 std::uint64_t drive_point_steps(double dt, const DrivePoint& p, const IsolatedDamperOptions& options);
 std::uint64_t drive_point_max_steps(double dt, const DrivePoint& p, const IsolatedDamperOptions& options);
 
