@@ -1,13 +1,22 @@
-// `pdamp run case.toml`: run a case and write its results to the output folder.
+// `pdamp run case.toml`: run a case into its output folder (resuming what a killed or stopped
+// run of the same case finished), and `pdamp merge DIR...`: the tables of a study run in shards.
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "commands.hpp"
+#include "mpi_session.hpp"
 #include "pdamp/config/case_config.hpp"
+#include "pdamp/core/error.hpp"
+#include "pdamp/io/atomic_file.hpp"
+#include "pdamp/io/drive_point_files.hpp"
+#include "pdamp/io/study_output.hpp"
 #include "pdamp/study/damper_study.hpp"
 #include "pdamp/study/frf_study.hpp"
+#include "signals.hpp"
+#include "study_runner.hpp"
 
 namespace pdamp::cli {
 
@@ -18,17 +27,15 @@ struct RunArgs {
   int jobs = 0;
   bool quiet = false;
   bool no_plot = false;
+  bool verbose = false;
+  bool fresh = false;
+  bool restart = false;
+  std::string shard;
   std::vector<std::string> overrides;
+  std::vector<std::string> argv;  // as given, for the "how to resume" line
 };
-}  // namespace
 
-int run_frequency_response(const config::CaseConfig& c, const RunArgs& a) {
-  study::FrfStudyOptions o;
-  o.jobs = a.jobs;
-  o.quiet = a.quiet;
-  o.plot = !a.no_plot;
-  const auto r = study::run_frf_study(c, o);
-  if (a.quiet) return 0;
+void print_frequency_response(const study::FrfStudyResult& r, const config::CaseConfig& c) {
   for (const auto& n : r.notes) fmt::print("{}\n", n);
   // The settled beds, one line each (order and packing: a poured bed is random, a lattice one not).
   for (const auto& cr : r.cases)
@@ -61,7 +68,6 @@ int run_frequency_response(const config::CaseConfig& c, const RunArgs& a) {
   }
   fmt::print("results in {}/ (frf.csv, cases.csv, runs.csv, energy.csv, summary.json, baseline.csv, resolved.toml, "
              "manifest.json) in {:.1f} s\n", c.run.output, r.wall_seconds);
-  return 0;
 }
 
 // Per drive point; over several fills each figure is the mean +- the sample standard deviation,
@@ -96,33 +102,156 @@ static void print_damper_table(const study::DamperStudyResult& r, const config::
              c.run.output);
 }
 
+class FrfDriver : public StudyDriver {
+ public:
+  FrfDriver(const config::CaseConfig& c, const RunOptions& o) : c_(c), o_(o), study_(c, options(o)) {}
+  study::PointStudy& study() override { return study_; }
+  int jobs() const override { return study_.jobs(); }
+  void write_results(const io::ManifestInfo& m) override {
+    const auto r = study_.finish(m.wall_seconds);
+    io::write_frf_results(c_, r, m, o_.plot, o_.quiet);
+    if (!o_.quiet) print_frequency_response(r, c_);
+  }
+
+ private:
+  static study::FrfStudyOptions options(const RunOptions& o) {
+    study::FrfStudyOptions f;
+    f.jobs = o.jobs;
+    f.quiet = o.quiet;
+    f.plot = o.plot;
+    return f;
+  }
+  const config::CaseConfig& c_;
+  RunOptions o_;
+  study::FrfStudy study_;
+};
+
+class DamperDriver : public StudyDriver {
+ public:
+  DamperDriver(const config::CaseConfig& c, const RunOptions& o) : c_(c), o_(o), study_(c, options(c, o)) {
+    if (!o.quiet) std::fputs(study::describe_prepared(c, study_.prepared()).c_str(), stderr);
+  }
+  study::PointStudy& study() override { return study_; }
+  int jobs() const override { return study_.jobs(); }
+  void write_results(const io::ManifestInfo& m) override {
+    const auto r = study_.finish(m.wall_seconds);
+    io::write_damper_results(c_, r, m, o_.plot, o_.quiet);
+    if (!o_.quiet) print_damper_table(r, c_);
+  }
+
+ private:
+  static study::DamperStudyOptions options(const config::CaseConfig& c, const RunOptions& o) {
+    study::DamperStudyOptions d;
+    d.jobs = o.jobs;
+    d.quiet = o.quiet;
+    d.plot = o.plot;
+    if (c.output.time_history || c.output.vtk_every > 0) {
+      const std::string folder = c.run.output;
+      d.observer = [folder](std::size_t point) { return io::drive_point_files(folder, point); };
+    }
+    return d;
+  }
+  const config::CaseConfig& c_;
+  RunOptions o_;
+  study::DamperStudy study_;
+};
+
+// "i/n" with 1 <= i <= n.
+void parse_shard(const std::string& s, RunOptions& o) {
+  const auto slash = s.find('/');
+  auto number = [&](std::string_view v, std::size_t& out) {
+    const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+    return ec == std::errc() && p == v.data() + v.size() && !v.empty();
+  };
+  std::size_t i = 0, n = 0;
+  if (slash == std::string::npos || !number(std::string_view(s).substr(0, slash), i) ||
+      !number(std::string_view(s).substr(slash + 1), n) || n < 1 || n > 100000 || i < 1 || i > n)
+    throw InputError(fmt::format("--shard: '{}' is not a shard; allowed: i/n with 1 <= i <= n <= 100000 (e.g. 2/8)",
+                                 s.substr(0, 40)));
+  o.shard = i;
+  o.shards = n;
+}
+
+std::string quote_toml(const std::string& s) {
+  std::string quoted;
+  for (char ch : s) quoted += (ch == '"' || ch == '\\') ? std::string("\\") + ch : std::string(1, ch);
+  return quoted;
+}
+
+}  // namespace
+
+std::unique_ptr<StudyDriver> make_driver(const config::CaseConfig& c, const RunOptions& o) {
+  if (c.coupled()) return std::make_unique<FrfDriver>(c, o);
+  return std::make_unique<DamperDriver>(c, o);
+}
+
 Action add_run_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("run", "Run a case and write its results to the output folder");
+  auto* cmd = app.add_subcommand("run", "Run a case and write its results to the output folder (a rerun resumes)");
   auto a = std::make_shared<RunArgs>();
   cmd->add_option("case", a->file, "Case file (TOML)")->required();
   cmd->add_option("-o,--output", a->output, "Output folder (overrides run.output)");
   cmd->add_option("-j,--jobs", a->jobs, "Worker threads (0 = run.jobs, or all cores)")->check(CLI::Range(0, 4096));
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line");
+  cmd->add_flag("-v,--verbose", a->verbose, "One line per finished point (on standard output)");
   cmd->add_flag("--no-plot", a->no_plot, "Do not draw plots");
+  auto* fresh = cmd->add_flag("--fresh", a->fresh,
+                              "Start over: move the folder's earlier results to previous.<n> instead of resuming");
+  cmd->add_flag("--restart", a->restart,
+                "The case changed: move the earlier results aside but keep the finished points whose inputs "
+                "(case parameters, fill seed, frequency, amplitude) are unchanged")
+      ->excludes(fresh);
+  cmd->add_option("--shard", a->shard, "Run shard i of n (i/n) of the study's points; then `pdamp merge`");
   cmd->add_option("--set", a->overrides, "Override a key: --set run.seed=2 --set damper[0].particles.count=100");
   return [a] {
     // --output is an override like --set, so that resolved.toml records it.
     std::vector<std::string> overrides = a->overrides;
-    if (!a->output.empty()) {
-      std::string quoted;
-      for (char ch : a->output) quoted += (ch == '"' || ch == '\\') ? std::string("\\") + ch : std::string(1, ch);
-      overrides.push_back(fmt::format("run.output=\"{}\"", quoted));
-    }
-    const config::CaseConfig c = config::read_case_file(a->file, overrides);
-    if (c.coupled()) return run_frequency_response(c, *a);
-    study::DamperStudyOptions o;
+    if (!a->output.empty()) overrides.push_back(fmt::format("run.output=\"{}\"", quote_toml(a->output)));
+    RunOptions o;
+    o.start = a->fresh ? RunOptions::Start::Fresh : a->restart ? RunOptions::Start::Restart : RunOptions::Start::Resume;
+    if (!a->shard.empty()) parse_shard(a->shard, o);
     o.jobs = a->jobs;
     o.quiet = a->quiet;
+    o.verbose = a->verbose;
     o.plot = !a->no_plot;
-    const auto r = study::run_damper_study(c, o);
-    if (!a->quiet) print_damper_table(r, c);
-    return 0;
+    o.command_line = "pdamp run " + a->file;
+    if (!a->output.empty()) o.command_line += " --output " + a->output;
+    if (!a->shard.empty()) o.command_line += " --shard " + a->shard;
+    if (!a->overrides.empty()) o.command_line += " --set ...(the same settings)";
+    const MpiSession mpi;
+    if (mpi.size() > 1 && o.shards > 0)
+      throw InputError("--shard: a shard runs as one process; under mpirun the ranks share the points already");
+    const config::CaseConfig c = config::read_case_file(a->file, overrides);
+    o.case_path = a->file;
+    o.case_text = io::read_text_file(a->file);
+    o.overrides = a->overrides;
+    const std::atomic<int>& stop = install_stop_handlers();
+    if (mpi.rank() > 0) {
+      RunOptions worker = o;
+      worker.quiet = true;
+      const auto driver = make_driver(c, worker);
+      mpi_work(driver->study(), driver->jobs(), stop);
+      return 0;
+    }
+    const auto driver = make_driver(c, o);
+    return run_in_folder(c, *driver, o, stop, mpi.size());
   };
+}
+
+Action add_merge_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("merge", "Assemble the tables of a study run in shards (--shard i/n) from their folders");
+  struct MergeArgs {
+    std::vector<std::string> folders;
+    std::string output;
+    int jobs = 0;
+    bool quiet = false, no_plot = false;
+  };
+  auto a = std::make_shared<MergeArgs>();
+  cmd->add_option("folders", a->folders, "Result folders of the shards")->required();
+  cmd->add_option("-o,--output", a->output, "Folder for the merged results (default: the first folder)");
+  cmd->add_option("-j,--jobs", a->jobs, "Worker threads for the fills (0 = all cores)")->check(CLI::Range(0, 4096));
+  cmd->add_flag("-q,--quiet", a->quiet, "No summary");
+  cmd->add_flag("--no-plot", a->no_plot, "Do not draw plots");
+  return [a] { return merge_folders(a->folders, a->output, a->jobs, a->quiet, !a->no_plot); };
 }
 
 }  // namespace pdamp::cli

@@ -12,5 +12,6 @@ Action add_schema_command(CLI::App& app);
 Action add_check_command(CLI::App& app);
 Action add_run_command(CLI::App& app);
 Action add_modes_command(CLI::App& app);
+Action add_merge_command(CLI::App& app);
 
 }  // namespace pdamp::cli

@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::map<const CLI::App*, pdamp::cli::Action> actions;
   for (auto add : {pdamp::cli::add_run_command, pdamp::cli::add_check_command,
-                    pdamp::cli::add_modes_command, pdamp::cli::add_schema_command}) {
+                    pdamp::cli::add_modes_command, pdamp::cli::add_schema_command,
+                    pdamp::cli::add_merge_command}) {
     auto action = add(app);
     actions[app.get_subcommands({}).back()] = action;
   }

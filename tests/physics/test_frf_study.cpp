@@ -1,5 +1,6 @@
 // The study runner end to end: independent points and a continuation sweep on an SDOF with a
-// small damper; the empty case is the linear response, results land in the output folder.
+// small damper; the empty case is the linear response; the writer puts the results in the output
+// folder.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 
 #include "pdamp/config/case_config.hpp"
 #include "pdamp/io/atomic_file.hpp"
+#include "pdamp/io/study_output.hpp"
 #include "pdamp/study/frf_study.hpp"
 
 namespace pdamp {
@@ -51,6 +53,7 @@ TEST(FrfStudy, IndependentAndContinuationSweeps) {
     o.quiet = true;
     o.plot = false;
     const auto r = study::run_frf_study(c, o);
+    io::write_frf_results(c, r, {}, false, true);  // the study computes; the writer writes
     ASSERT_EQ(r.cases.size(), 2u);
     // The empty case is the linear response, exactly the modal FRF at each frequency.
     for (const auto& p : r.cases[0].points) {
@@ -92,6 +95,7 @@ TEST(FrfStudy, FillSeedsGiveRunsAndTheirMeanAndSpread) {
   o.quiet = true;
   o.plot = false;
   const auto r = study::run_frf_study(c, o);
+  io::write_frf_results(c, r, {}, false, true);
   ASSERT_EQ(r.cases.size(), 2u);
   EXPECT_EQ(r.fill_seeds, 2u);
   EXPECT_EQ(r.cases[0].fill_seed, 1u);

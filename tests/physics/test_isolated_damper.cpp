@@ -9,6 +9,7 @@
 #include <string>
 
 #include "pdamp/config/case_config.hpp"
+#include "pdamp/io/damper_tables.hpp"
 #include "pdamp/study/damper_study.hpp"
 #include "pdamp/study/isolated_damper.hpp"
 
@@ -108,12 +109,12 @@ TEST(IsolatedDamper, OneSeedGivesBitwiseIdenticalResults) {
   const auto a = study::run_damper_study(c, o);
   o.jobs = 2;
   const auto b = study::run_damper_study(c, o);
-  EXPECT_EQ(study::damper_csv(a.points), study::damper_csv(b.points));
+  EXPECT_EQ(io::damper_csv(a.points), io::damper_csv(b.points));
   EXPECT_EQ(a.points.size(), 2u);
   // A different seed fills the box differently, so the numbers change.
   c.run.seed = 12;
   const auto d = study::run_damper_study(c, o);
-  EXPECT_NE(study::damper_csv(a.points), study::damper_csv(d.points));
+  EXPECT_NE(io::damper_csv(a.points), io::damper_csv(d.points));
 }
 
 TEST(IsolatedDamper, SteadyBedSettlesAfterWholeEvenBlocks) {
@@ -169,7 +170,7 @@ TEST(IsolatedDamper, PointNotSteadyByMaxCyclesIsFlagged) {
   EXPECT_TRUE(std::isfinite(r.relative_change));
   EXPECT_GT(r.power_standard_error, 0.0);
   // The CSV carries the flag, never hides it.
-  const std::string csv = study::damper_csv({r});
+  const std::string csv = io::damper_csv({r});
   const auto header = csv.substr(0, csv.find('\n'));
   EXPECT_NE(header.find(",settled,"), std::string::npos);
   EXPECT_NE(header.find("relative_change_1"), std::string::npos);
@@ -213,10 +214,10 @@ TEST(IsolatedDamper, TwoFillSeedsGiveTwoBedsAndTheirMeanAndSpread) {
   const double f0 = r.points[0].force_amplitude, f1 = r.points[1].force_amplitude;
   EXPECT_NEAR(s.force_amplitude.mean, 0.5 * (f0 + f1), 1e-12 * (f0 + f1));
   // The tables: a fill_seed column with one row per seed, and the summary with mean, sd and K.
-  const std::string csv = study::damper_csv(r.points);
+  const std::string csv = io::damper_csv(r.points);
   EXPECT_EQ(csv.substr(0, csv.find(',')), "fill_seed");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
-  const std::string sum = study::damper_summary_csv(r.summary);
+  const std::string sum = io::damper_summary_csv(r.summary);
   EXPECT_NE(sum.find("fill_seeds_1"), std::string::npos);
   EXPECT_NE(sum.find("dissipated_power_W_sd"), std::string::npos);
 }

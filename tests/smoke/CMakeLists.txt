@@ -64,3 +64,25 @@ add_test(NAME smoke.check_fill_seeds_coupled
          COMMAND pdamp_cli check ${CMAKE_SOURCE_DIR}/examples/quickstart.toml --set run.fill_seeds=2)
 set_tests_properties(smoke.check_fill_seeds_coupled PROPERTIES LABELS smoke
                      PASS_REGULAR_EXPRESSION "3 case\\(s\\) x 2 fill seed\\(s\\) \\(1, 2\\) = 6 runs")
+
+# Long studies: resume after SIGKILL at random moments, stop on SIGINT/SIGTERM, one case per
+# folder, shards and merge, MPI ranks; every one compares the tables byte for byte with an
+# uninterrupted run of the same small study (resume/sdof_study.toml, about 2 s).
+set(resume ${CMAKE_CURRENT_SOURCE_DIR}/resume)
+foreach(script resume_after_kill stop_on_signal folder_guard shards_and_merge)
+  add_test(NAME smoke.${script} COMMAND bash ${resume}/${script}.sh $<TARGET_FILE:pdamp_cli>
+                                        ${CMAKE_CURRENT_BINARY_DIR}/${script})
+  set_tests_properties(smoke.${script} PROPERTIES LABELS smoke TIMEOUT 300 RUN_SERIAL TRUE)
+endforeach()
+add_test(NAME smoke.resume_after_kill_continuation
+         COMMAND bash ${resume}/resume_after_kill.sh $<TARGET_FILE:pdamp_cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/resume_after_kill_up up)
+set_tests_properties(smoke.resume_after_kill_continuation PROPERTIES LABELS smoke TIMEOUT 300 RUN_SERIAL TRUE)
+if(TARGET MPI::MPI_CXX)
+  add_test(NAME smoke.mpi_run COMMAND bash ${resume}/mpi_run.sh $<TARGET_FILE:pdamp_cli>
+                                      ${CMAKE_CURRENT_BINARY_DIR}/mpi_run)
+  set_tests_properties(smoke.mpi_run PROPERTIES LABELS smoke TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+else()
+  add_test(NAME smoke.mpi_run COMMAND bash -c "echo 'SKIP: pdamp built without MPI'; exit 77")
+  set_tests_properties(smoke.mpi_run PROPERTIES LABELS smoke SKIP_RETURN_CODE 77)
+endif()

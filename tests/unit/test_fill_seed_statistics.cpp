@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "pdamp/io/damper_tables.hpp"
 #include "pdamp/study/damper_study.hpp"
 #include "pdamp/study/frf_study.hpp"
 #include "pdamp/study/sample_statistics.hpp"
@@ -66,7 +67,7 @@ TEST(SeedSummary, IsolatedDamperPointsOverSeeds) {
   EXPECT_DOUBLE_EQ(s[1].force_amplitude.mean, 6.0);
   EXPECT_TRUE(s[0].all_settled);
   EXPECT_FALSE(s[1].all_settled);  // one seed's run not settled flags the point
-  const std::string csv = damper_summary_csv(s);
+  const std::string csv = io::damper_summary_csv(s);
   EXPECT_EQ(csv.substr(0, csv.find("_sd")),
             "amplitude_m,frequency_Hz,peak_acceleration_m_per_s2,acceleration_ratio_1,fill_seeds_1,dissipated_power_W,"
             "dissipated_power_W");  // then its _sd

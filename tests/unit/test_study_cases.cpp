@@ -7,6 +7,7 @@
 
 #include "pdamp/config/case_config.hpp"
 #include "pdamp/study/frf_metrics.hpp"
+#include "pdamp/io/frf_tables.hpp"
 #include "pdamp/study/frf_study.hpp"
 #include "pdamp/study/study_cases.hpp"
 
@@ -104,7 +105,7 @@ TEST(StudyCases, TidyFrfTableHasExactColumnsAndRows) {
     }
     r.cases.push_back(cr);
   }
-  const std::string csv = frf_csv(r, c);
+  const std::string csv = io::frf_csv(r, c);
   std::istringstream in(csv);
   std::string header;
   std::getline(in, header);

@@ -5,6 +5,7 @@
 #include <ctime>
 
 #include "pdamp/io/json.hpp"
+#include "pdamp/io/result_folder.hpp"
 #include "pdamp/version.hpp"
 
 namespace pdamp::io {
@@ -18,8 +19,7 @@ std::string fnv1a_hex(std::string_view text) {
   return fmt::format("{:016x}", h);
 }
 
-std::string run_manifest(const config::CaseConfig& c, double wall_seconds, std::uint64_t steps, double particle_steps,
-                         int threads) {
+std::string run_manifest(const config::CaseConfig& c, const ManifestInfo& m) {
   char stamp[64];
   const std::time_t now = std::time(nullptr);
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
@@ -30,13 +30,19 @@ std::string run_manifest(const config::CaseConfig& c, double wall_seconds, std::
   j.value("git_commit", kGitCommit);
   j.value("case", c.source_file);
   j.value("config_hash_fnv1a", fnv1a_hex(c.resolved_toml));
+  j.value("results_hash", results_hash(c));
   j.value("seed", static_cast<long long>(c.run.seed));
-  j.value("finished_utc", stamp);
-  j.value("wall_seconds", wall_seconds);
-  j.value("steps", static_cast<long long>(steps));
-  j.value("particle_steps", particle_steps);
-  j.value("threads", threads);
-  j.value("particle_steps_per_second", wall_seconds > 0 ? particle_steps / wall_seconds : 0.0);
+  j.value("status", m.status);
+  j.value("points", m.points_total);
+  j.value("points_done", m.points_done);
+  if (!m.shard.empty()) j.value("shard", m.shard);
+  j.value("mpi_ranks", m.ranks);
+  j.value(m.status == "running" ? "started_utc" : "written_utc", stamp);
+  j.value("wall_seconds", m.wall_seconds);
+  j.value("steps", static_cast<long long>(m.steps));
+  j.value("particle_steps", m.particle_steps);
+  j.value("threads", m.threads);
+  j.value("particle_steps_per_second", m.wall_seconds > 0 ? m.particle_steps / m.wall_seconds : 0.0);
   j.end_object();
   return j.str();
 }

@@ -3,15 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
-#include <mutex>
 
+#include "pdamp/core/error.hpp"
 #include "pdamp/core/parallel.hpp"
 #include "pdamp/core/progress.hpp"
-#include "pdamp/io/atomic_file.hpp"
-#include "pdamp/io/plot.hpp"
-#include "pdamp/io/run_manifest.hpp"
+#include "pdamp/study/point_codec.hpp"
 #include "pdamp/study/study_cases.hpp"
 
 namespace pdamp::study {
@@ -30,7 +29,6 @@ IsolatedDamperOptions point_options(const config::CaseConfig& c) {
   o.time_history = c.output.time_history;
   o.history_every = c.output.history_every;
   o.vtk_every = c.output.vtk_every;
-  o.output_folder = c.run.output;
   return o;
 }
 
@@ -99,71 +97,98 @@ std::string describe_prepared(const config::CaseConfig& c, const std::vector<Pre
   return s;
 }
 
-DamperStudyResult run_damper_study(const config::CaseConfig& c, const DamperStudyOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  DamperStudyResult r;
-  io::write_file_atomic(c.run.output + "/resolved.toml", c.resolved_toml);
+DamperStudy::DamperStudy(const config::CaseConfig& c, const DamperStudyOptions& options) : c_(c), options_(options) {
   const std::vector<std::uint64_t> seeds = fill_seeds(c.run);
-  const int jobs_max = resolve_jobs(options.jobs, c.run.jobs);
+  jobs_ = resolve_jobs(options.jobs, c.run.jobs);
   // Fill and settle the beds of every seed (in parallel: each seed is its own configuration).
-  r.prepared.resize(seeds.size());
-  parallel_for(seeds.size(), std::min<int>(jobs_max, static_cast<int>(seeds.size())), [&](std::size_t s) {
+  r_.prepared.resize(seeds.size());
+  parallel_for(seeds.size(), std::min<int>(jobs_, static_cast<int>(seeds.size())), [&](std::size_t s) {
     config::CaseConfig cs = c;
     cs.run.seed = seeds[s];
-    r.prepared[s] = prepare_dampers(cs);
+    r_.prepared[s] = prepare_dampers(cs);
   });
-  if (!options.quiet) std::fputs(describe_prepared(c, r.prepared).c_str(), stderr);
-  const auto points = drive_points(c);
-  const auto opts = point_options(c);
-  const std::size_t np = points.size(), runs = np * seeds.size();
-  std::uint64_t total_steps = 0;
-  std::vector<std::size_t> particles;
-  for (const auto& prep : r.prepared) {
-    for (const auto& p : points) total_steps += drive_point_steps(prep.time_step.dt, p, opts);
-    particles.push_back(0);
-    for (const auto& f : prep.fills) particles.back() += f.count;
+  drive_ = drive_points(c);
+  point_options_ = point_options(c);
+  point_options_.observer = options.observer;
+  const std::size_t np = drive_.size();
+  std::vector<StudyTask> tasks;
+  for (std::size_t s = 0; s < seeds.size(); ++s) {
+    std::size_t particles = 0;
+    for (const auto& f : r_.prepared[s].fills) particles += f.count;
+    for (std::size_t i = 0; i < np; ++i)
+      tasks.push_back({{s * np + i},
+                       static_cast<double>(drive_point_steps(r_.prepared[s].time_step.dt, drive_[i], point_options_)) *
+                           static_cast<double>(particles)});
   }
+  r_.points.assign(seeds.size() * np, {});
+  set_tasks(std::move(tasks), seeds.size() * np);
+}
 
-  Progress progress("pdamp run", total_steps, "steps");
-  progress.set_enabled(!options.quiet);
-  r.points.assign(runs, {});
-  std::vector<char> done(runs, 0);
-  std::mutex mutex;
-  std::uint64_t steps_run = 0;
-  double particle_steps = 0.0;
-  const int jobs = std::min<int>(jobs_max, static_cast<int>(runs));
-  parallel_for(runs, jobs, [&](std::size_t k) {
-    const PreparedDampers& prep = r.prepared[k / np];
-    const DrivePoint& pt = points[k % np];
-    // A point that needs more blocks than expected extends the total as it goes (honest ETA).
-    const std::uint64_t budget = drive_point_steps(prep.time_step.dt, pt, opts);
-    std::uint64_t used = 0;
-    DamperPointResult res = run_drive_point(prep, c, pt, opts, k, [&](std::uint64_t n) {
-      if (used + n > budget) progress.add_total(used + n - std::max(used, budget));
-      used += n;
-      progress.advance(n);
-    });
-    std::lock_guard lock(mutex);
-    steps_run += used;
-    particle_steps += static_cast<double>(used) * static_cast<double>(particles[k / np]);
-    r.points[k] = res;
-    done[k] = 1;
-    // Results so far: a killed run keeps every finished point.
-    std::vector<DamperPointResult> finished;
-    for (std::size_t i = 0; i < runs; ++i)
-      if (done[i]) finished.push_back(r.points[i]);
-    io::write_file_atomic(c.run.output + "/damper.csv", damper_csv(finished));
+std::string DamperStudy::point_label(std::size_t point) const {
+  const DrivePoint& d = drive_.at(point % drive_.size());
+  return fmt::format("fill seed {} at {:g} m, {:g} Hz", r_.prepared.at(point / drive_.size()).fill_seed, d.amplitude,
+                     d.frequency);
+}
+
+std::string DamperStudy::point_identity(std::size_t point) const {
+  const DrivePoint& d = drive_.at(point % drive_.size());
+  const PreparedDampers& p = r_.prepared.at(point / drive_.size());
+  return fmt::format("seed {} amplitude {:016x} frequency {:016x} dt {:016x}", p.fill_seed,
+                     std::bit_cast<std::uint64_t>(d.amplitude), std::bit_cast<std::uint64_t>(d.frequency),
+                     std::bit_cast<std::uint64_t>(p.time_step.dt));
+}
+
+std::uint64_t DamperStudy::task_steps(std::size_t task) const {
+  const std::size_t p = tasks().at(task).points.front();
+  return drive_point_steps(r_.prepared[p / drive_.size()].time_step.dt, drive_[p % drive_.size()], point_options_);
+}
+
+void DamperStudy::run_task(std::size_t task, const TaskContext& context) {
+  const std::size_t k = tasks().at(task).points.front();
+  const PreparedDampers& prep = r_.prepared[k / drive_.size()];
+  const DrivePoint& pt = drive_[k % drive_.size()];
+  // A point that needs more blocks than expected extends the total as it goes (honest ETA).
+  const std::uint64_t budget = drive_point_steps(prep.time_step.dt, pt, point_options_);
+  std::uint64_t used = 0;
+  DamperPointResult res = run_drive_point(prep, c_, pt, point_options_, k, [&](std::uint64_t n) {
+    if (used + n > budget) context.add_total(used + n - std::max(used, budget));
+    used += n;
+    context.on_steps(n);
   });
-  progress.finish();
-  r.summary = summarise_over_seeds(r.points, np);
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  io::write_file_atomic(c.run.output + "/damper.csv", damper_csv(r.points));
-  io::write_file_atomic(c.run.output + "/damper_summary.csv", damper_summary_csv(r.summary));
-  io::write_file_atomic(c.run.output + "/summary.json", damper_summary_json(c, r));
-  io::write_file_atomic(c.run.output + "/manifest.json",
-                        io::run_manifest(c, r.wall_seconds, steps_run, particle_steps, jobs));
-  if (options.plot && c.output.plot) io::plot_damper(c.run.output, options.quiet);
+  context.done(k, encode_point(res));
+}
+
+void DamperStudy::store(std::size_t point, std::string_view payload) {
+  r_.points.at(point) = decode_drive_point(payload);
+}
+
+DamperStudyResult DamperStudy::finish(double wall_seconds) const {
+  if (!complete()) throw Error("isolated-damper study: not every point is finished");
+  DamperStudyResult r = r_;
+  r.summary = summarise_over_seeds(r.points, drive_.size());
+  r.wall_seconds = wall_seconds;
   return r;
+}
+
+DamperStudyResult run_damper_study(const config::CaseConfig& c, const DamperStudyOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  DamperStudy study(c, options);
+  if (!options.quiet) std::fputs(describe_prepared(c, study.prepared()).c_str(), stderr);
+  std::uint64_t expected = 0;
+  for (std::size_t t = 0; t < study.tasks().size(); ++t) expected += study.task_steps(t);
+  Progress progress("pdamp run", expected, "steps");
+  progress.set_enabled(!options.quiet);
+  const std::vector<std::size_t> order = longest_first(study.tasks());
+  std::size_t next = 0;
+  TaskHooks hooks;
+  hooks.next_task = [&]() -> std::optional<std::size_t> {
+    if (next >= order.size()) return std::nullopt;
+    return order[next++];
+  };
+  hooks.progress = &progress;
+  study.run(study.jobs(), hooks);
+  progress.finish();
+  return study.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
 }  // namespace pdamp::study

@@ -3,41 +3,39 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
-#include <map>
-#include <memory>
-#include <mutex>
-#include <thread>
 
+#include "pdamp/core/error.hpp"
 #include "pdamp/core/parallel.hpp"
-#include "pdamp/core/progress.hpp"
 #include "pdamp/coupling/coupled_system.hpp"
 #include "pdamp/dem/bed_setup.hpp"
-#include "pdamp/io/atomic_file.hpp"
-#include "pdamp/io/frf_plots.hpp"
-#include "pdamp/io/run_manifest.hpp"
-#include "pdamp/io/table.hpp"
+#include "pdamp/study/point_codec.hpp"
 
 namespace pdamp::study {
 
-namespace {
-
-// Everything a case needs to run its frequency points.
-struct PreparedCase {
+// Everything a run (a case on one fill) needs to run its frequency points.
+struct FrfStudy::Run {
+  StudyCase info;
+  std::uint64_t seed = 0;
   std::vector<dem::DamperSetup> setups;
-  std::vector<dem::ParticleBed> beds;  // settled
   const coupling::CoupledStructure* structure = nullptr;
-  bool empty = true;                   // no particle at all: linear response
+  bool empty = true;  // no particle at all: linear response
+  std::size_t particles = 0;
+  dem::TimeStepReport time_step;
+  std::once_flag filled;
+  std::vector<dem::ParticleBed> beds;  // settled
+  std::vector<dem::FillReport> fills;
 };
+
+namespace {
 
 double cavity_scale_of(const StudyCase& sc) {
   for (const auto& [name, v] : sc.values)
     if (name == "cavity_scale") return v;
   return 1.0;
 }
-
 
 void finish_case(CaseResult& cr, const FrfStudyResult& r) {
   std::vector<double> f, a;
@@ -61,47 +59,49 @@ void finish_case(CaseResult& cr, const FrfStudyResult& r) {
   double best = 1e300;
   for (std::size_t i = 0; i < cr.points.size(); ++i) {
     const double d = std::abs(cr.points[i].frequency - cr.peak.frequency);
-    if (d < best) { best = d; cr.resonance_point = i; }
+    if (d < best) {
+      best = d;
+      cr.resonance_point = i;
+    }
   }
 }
 
 }  // namespace
 
-FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  FrfStudyResult r;
-  io::write_file_atomic(c.run.output + "/resolved.toml", c.resolved_toml);
-  // Runs: every case on every fill seed, case-major. Below, `cases[k]` is run k's case.
+FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) : c_(c), options_(options) {
+  // Runs: every case on every fill seed, case-major.
   const std::vector<StudyCase> study_cases = expand_study(c);
   const std::vector<std::uint64_t> seeds = fill_seeds(c.run);
-  r.fill_seeds = seeds.size();
-  std::vector<StudyCase> cases;
-  std::vector<std::uint64_t> run_seed;
-  for (const auto& sc : study_cases)
-    for (std::uint64_t seed : seeds) {
-      cases.push_back(sc);
-      run_seed.push_back(seed);
-    }
-  r.parameters = study_parameter_names(c);
-  const int jobs = resolve_jobs(options.jobs, c.run.jobs);
+  r_.fill_seeds = seeds.size();
+  r_.parameters = study_parameter_names(c);
+  jobs_ = resolve_jobs(options.jobs, c.run.jobs);
+  nf_ = c.sweep.frequencies.size();
+  continuation_ = c.sweep.mode != config::SweepConfig::Mode::Independent;
+  rule_ = steady_state_rule(c.sweep);
 
   // The structure (one per cavity scale: the cavities' placement depends on their size).
-  std::map<double, std::unique_ptr<coupling::CoupledStructure>> structures;
-  std::vector<PreparedCase> prepared(cases.size());
-  for (std::size_t k = 0; k < cases.size(); ++k) {
-    Rng rng(run_seed[k]);
-    for (std::size_t d = 0; d < cases[k].config.dampers.size(); ++d)
-      prepared[k].setups.push_back(dem::make_damper_setup(cases[k].config.dampers[d], d, rng));
-    auto& slot = structures[cavity_scale_of(cases[k])];
-    if (!slot)
-      slot = std::make_unique<coupling::CoupledStructure>(
-          coupling::build_coupled_structure(cases[k].config, prepared[k].setups));
-    prepared[k].structure = slot.get();
-  }
-  const coupling::CoupledStructure& base = *structures.begin()->second;
-  r.reference_structure = &base;
-  r.notes = base.notes;
-  for (int k = 0; k < base.num_modes(); ++k) r.frequencies_hz.push_back(base.modes.omega[k] / (2 * M_PI));
+  for (const auto& sc : study_cases)
+    for (std::uint64_t seed : seeds) {
+      auto run = std::make_unique<Run>();
+      run->info = sc;
+      run->seed = seed;
+      Rng rng(seed);
+      for (std::size_t d = 0; d < sc.config.dampers.size(); ++d)
+        run->setups.push_back(dem::make_damper_setup(sc.config.dampers[d], d, rng));
+      auto& slot = structures_[cavity_scale_of(sc)];
+      if (!slot)
+        slot = std::make_unique<coupling::CoupledStructure>(coupling::build_coupled_structure(sc.config, run->setups));
+      run->structure = slot.get();
+      for (const auto& s : run->setups) {
+        run->empty = run->empty && s.radii.empty();
+        run->particles += s.radii.size();
+      }
+      runs_.push_back(std::move(run));
+    }
+  const coupling::CoupledStructure& base = *structures_.begin()->second;
+  r_.reference_structure = &base;
+  r_.notes = base.notes;
+  for (int k = 0; k < base.num_modes(); ++k) r_.frequencies_hz.push_back(base.modes.omega[k] / (2 * M_PI));
 
   // The empty structure's linear response over the sweep range (per unit excitation).
   const auto [fmin_it, fmax_it] = std::minmax_element(c.sweep.frequencies.begin(), c.sweep.frequencies.end());
@@ -109,131 +109,171 @@ FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions&
   const int grid = fmax > fmin ? 4001 : 1;
   for (int i = 0; i < grid; ++i) {
     const double f = grid == 1 ? fmin : fmin + (fmax - fmin) * i / (grid - 1);
-    r.baseline_frequencies.push_back(f);
-    r.baseline_amplitude.push_back(std::abs(coupling::linear_response(base, f).at(0)));
+    r_.baseline_frequencies.push_back(f);
+    r_.baseline_amplitude.push_back(std::abs(coupling::linear_response(base, f).at(0)));
   }
-  r.baseline_peak = peak_metrics(r.baseline_frequencies, r.baseline_amplitude);
+  r_.baseline_peak = peak_metrics(r_.baseline_frequencies, r_.baseline_amplitude);
 
-  // Fill, settle and choose the step of every case (in parallel).
-  r.cases.resize(cases.size());
-  parallel_for(cases.size(), jobs, [&](std::size_t k) {
-    const StudyCase& sc = cases[k];
-    PreparedCase& pc = prepared[k];
-    CaseResult& cr = r.cases[k];
-    cr.info = sc;
-    cr.fill_seed = run_seed[k];
-    cr.seed_index = k % seeds.size();
-    for (const auto& s : pc.setups) pc.empty = pc.empty && s.radii.empty();
-    if (pc.empty) return;
+  // The step of every run (from the empty structure's linear cavity speeds: no fill needed).
+  for (auto& run : runs_) {
+    if (run->empty) continue;
     double v_cavity = 0.0;
-    for (std::size_t d = 0; d < pc.setups.size(); ++d)
+    for (std::size_t d = 0; d < run->setups.size(); ++d)
       for (double f : c.sweep.frequencies)
-        v_cavity = std::max(v_cavity, coupling::linear_cavity_speed(*pc.structure, d, f) * sc.amplitude);
-    const double v_max = sc.config.run.max_impact_speed.value_or(
-        dem::default_impact_speed(pc.setups, v_cavity, sc.config.run.gravity));
-    cr.time_step = dem::choose_time_step(sc.config.run, pc.setups, v_max, c.source_file);
-    Rng rng(run_seed[k] + 1);
-    for (const auto& s : pc.setups) {
-      dem::ParticleBed bed = dem::make_bed(s, sc.config.run.gravity);
-      cr.fills.push_back(dem::fill_cavity(
-          bed, s.radii, s.density, s.fill,
-          {cr.time_step.dt, sc.config.run.settle_time_limit, sc.config.run.settle_kinetic_tolerance}, rng,
-          fmt::format("{}: {}.particles", c.source_file, s.name)));
-      cr.particles += cr.fills.back().count;
-      cr.particle_mass += cr.fills.back().particle_mass;
-      pc.beds.push_back(std::move(bed));
+        v_cavity = std::max(v_cavity, coupling::linear_cavity_speed(*run->structure, d, f) * run->info.amplitude);
+    const double v_max = run->info.config.run.max_impact_speed.value_or(
+        dem::default_impact_speed(run->setups, v_cavity, run->info.config.run.gravity));
+    run->time_step = dem::choose_time_step(run->info.config.run, run->setups, v_max, c.source_file);
+  }
+
+  r_.cases.resize(runs_.size());
+  for (std::size_t k = 0; k < runs_.size(); ++k) {
+    CaseResult& cr = r_.cases[k];
+    cr.info = runs_[k]->info;
+    cr.fill_seed = runs_[k]->seed;
+    cr.seed_index = k % seeds.size();
+    cr.time_step = runs_[k]->time_step;
+    cr.points.assign(nf_, {});
+  }
+
+  // The tasks: one per (run, frequency), or one per run for a continuation sweep.
+  std::vector<StudyTask> tasks;
+  for (std::size_t k = 0; k < runs_.size(); ++k) {
+    auto cost = [&](std::size_t i) {
+      if (runs_[k]->empty) return 0.0;
+      return static_cast<double>(expected_point_steps(c.sweep.frequencies[i], runs_[k]->time_step.dt, rule_)) *
+             static_cast<double>(runs_[k]->particles);
+    };
+    if (continuation_) {
+      StudyTask t;
+      for (std::size_t i = 0; i < nf_; ++i) {
+        t.points.push_back(k * nf_ + i);
+        t.cost += cost(i);
+      }
+      tasks.push_back(std::move(t));
+    } else {
+      for (std::size_t i = 0; i < nf_; ++i) tasks.push_back({{k * nf_ + i}, cost(i)});
+    }
+  }
+  set_tasks(std::move(tasks), runs_.size() * nf_);
+}
+
+FrfStudy::~FrfStudy() = default;
+
+std::string FrfStudy::point_label(std::size_t point) const {
+  const Run& run = *runs_.at(point / nf_);
+  return fmt::format("case {} fill seed {} at {:g} Hz", run.info.index, run.seed, c_.sweep.frequencies[point % nf_]);
+}
+
+std::string FrfStudy::point_identity(std::size_t point) const {
+  const Run& run = *runs_.at(point / nf_);
+  std::string s = fmt::format("case {} seed {} amplitude {:016x} frequency {:016x} dt {:016x} particles {}",
+                              run.info.index, run.seed, std::bit_cast<std::uint64_t>(run.info.amplitude),
+                              std::bit_cast<std::uint64_t>(c_.sweep.frequencies[point % nf_]),
+                              std::bit_cast<std::uint64_t>(run.time_step.dt), run.particles);
+  for (const auto& [name, v] : run.info.values) s += fmt::format(" {} {:016x}", name, std::bit_cast<std::uint64_t>(v));
+  return s;
+}
+
+std::uint64_t FrfStudy::task_steps(std::size_t task) const {
+  std::uint64_t n = 0;
+  for (std::size_t p : tasks().at(task).points) {
+    const Run& run = *runs_[p / nf_];
+    if (!run.empty) n += expected_point_steps(c_.sweep.frequencies[p % nf_], run.time_step.dt, rule_);
+  }
+  return n;
+}
+
+void FrfStudy::prepare(std::size_t k) {
+  Run& run = *runs_[k];
+  std::call_once(run.filled, [&] {
+    if (run.empty) return;
+    const config::RunConfig& rc = run.info.config.run;
+    Rng rng(run.seed + 1);
+    for (const auto& s : run.setups) {
+      dem::ParticleBed bed = dem::make_bed(s, rc.gravity);
+      run.fills.push_back(dem::fill_cavity(bed, s.radii, s.density, s.fill,
+                                           {run.time_step.dt, rc.settle_time_limit, rc.settle_kinetic_tolerance}, rng,
+                                           fmt::format("{}: {}.particles", c_.source_file, s.name)));
+      run.beds.push_back(std::move(bed));
     }
   });
+}
 
-  // The frequency points: (case, frequency) tasks, or one task per case for a continuation sweep.
-  const SteadyStateRule rule = steady_state_rule(c.sweep);
-  const bool continuation = c.sweep.mode != config::SweepConfig::Mode::Independent;
-  const std::size_t nf = c.sweep.frequencies.size();
+void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
+  const std::vector<std::size_t>& points = tasks().at(task).points;
+  const std::size_t k = points.front() / nf_;
+  Run& run = *runs_[k];
+  prepare(k);
+  if (run.empty) {
+    for (std::size_t p : points)
+      context.done(p, encode_point(linear_frequency_point(*run.structure, c_.sweep.frequencies[p % nf_], run.info.amplitude)));
+    return;
+  }
+  coupling::CoupledSystem system(*run.structure, run.beds, run.setups);
+  for (std::size_t j = 0; j < points.size(); ++j) {
+    const double f = c_.sweep.frequencies[points[j] % nf_];
+    // A point that needs more blocks than expected extends the total as it goes (honest ETA).
+    const std::uint64_t budget = expected_point_steps(f, run.time_step.dt, rule_);
+    std::uint64_t used = 0;
+    auto on_steps = [&](std::uint64_t n) {
+      if (used + n > budget) context.add_total(used + n - std::max(used, budget));
+      used += n;
+      context.on_steps(n);
+    };
+    context.done(points[j], encode_point(run_frequency_point(system, f, run.info.amplitude, run.time_step.dt, rule_,
+                                                             !continuation_ || j == 0, on_steps,
+                                                             c_.run.dem_substeps)));
+  }
+}
+
+void FrfStudy::store(std::size_t point, std::string_view payload) {
+  FrequencyPointResult p = decode_frequency_point(payload);
+  if (p.responses.size() != c_.responses.size())
+    throw Error(fmt::format("point record: {} response points, the case has {}", p.responses.size(),
+                            c_.responses.size()));
+  r_.cases.at(point / nf_).points.at(point % nf_) = std::move(p);
+}
+
+FrfStudyResult FrfStudy::finish(double wall_seconds) {
+  if (!complete()) throw Error("frequency-response study: not every point is finished");
+  parallel_for(runs_.size(), jobs_, [&](std::size_t k) { prepare(k); });  // the runs not filled yet
+  FrfStudyResult r = r_;
+  for (std::size_t k = 0; k < runs_.size(); ++k) {
+    CaseResult& cr = r.cases[k];
+    cr.fills = runs_[k]->fills;
+    cr.particles = 0;
+    cr.particle_mass = 0.0;
+    for (const auto& f : cr.fills) {
+      cr.particles += f.count;
+      cr.particle_mass += f.particle_mass;
+    }
+    finish_case(cr, r);
+  }
+  r.summaries = summarise_cases(r.cases, r.fill_seeds);
+  r.reference_structure = nullptr;  // the structures live only as long as the study
+  r.wall_seconds = wall_seconds;
+  return r;
+}
+
+FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  FrfStudy study(c, options);
   std::uint64_t expected = 0;
-  for (std::size_t k = 0; k < cases.size(); ++k)
-    if (!prepared[k].empty)
-      for (double f : c.sweep.frequencies) expected += expected_point_steps(f, r.cases[k].time_step.dt, rule);
+  for (std::size_t t = 0; t < study.tasks().size(); ++t) expected += study.task_steps(t);
   Progress progress("pdamp run", expected, "steps");
   progress.set_enabled(!options.quiet);
-  for (auto& cr : r.cases) cr.points.assign(nf, {});
-  std::vector<std::vector<char>> done(cases.size(), std::vector<char>(nf, 0));
-  std::mutex mutex;
-  auto record = [&](std::size_t k, std::size_t i, FrequencyPointResult res) {
-    std::lock_guard lock(mutex);
-    r.cases[k].points[i] = std::move(res);
-    done[k][i] = 1;
-    // Results so far, written atomically: a killed run keeps every finished point.
-    FrfStudyResult partial;
-    partial.parameters = r.parameters;
-    partial.baseline_peak = r.baseline_peak;
-    for (std::size_t q = 0; q < r.cases.size(); ++q) {
-      CaseResult cr = r.cases[q];
-      cr.points.clear();
-      for (std::size_t j = 0; j < nf; ++j)
-        if (done[q][j]) cr.points.push_back(r.cases[q].points[j]);
-      if (!cr.points.empty()) partial.cases.push_back(std::move(cr));
-    }
-    io::write_file_atomic(c.run.output + "/frf.csv", frf_csv(partial, c));
-    io::write_file_atomic(c.run.output + "/energy.csv", energy_csv(partial, c));
+  const std::vector<std::size_t> order = longest_first(study.tasks());
+  std::size_t next = 0;
+  TaskHooks hooks;
+  hooks.next_task = [&]() -> std::optional<std::size_t> {
+    if (next >= order.size()) return std::nullopt;
+    return order[next++];
   };
-  auto run_point = [&](std::size_t k, std::size_t i, coupling::CoupledSystem* system, bool start_linear) {
-    const double f = c.sweep.frequencies[i];
-    if (prepared[k].empty) {
-      record(k, i, linear_frequency_point(*prepared[k].structure, f, cases[k].amplitude));
-      return;
-    }
-    // A point that needs more blocks than expected extends the total as it goes (honest ETA).
-    const std::uint64_t budget = expected_point_steps(f, r.cases[k].time_step.dt, rule);
-    std::uint64_t used = 0;
-    record(k, i, run_frequency_point(*system, f, cases[k].amplitude, r.cases[k].time_step.dt, rule, start_linear,
-                                     [&](std::uint64_t n) {
-                                       if (used + n > budget) progress.add_total(used + n - std::max(used, budget));
-                                       used += n;
-                                       progress.advance(n);
-                                     },
-                                     c.run.dem_substeps));
-  };
-  if (continuation) {
-    parallel_for(cases.size(), jobs, [&](std::size_t k) {
-      coupling::CoupledSystem system(*prepared[k].structure, prepared[k].beds, prepared[k].setups);
-      for (std::size_t i = 0; i < nf; ++i) run_point(k, i, &system, i == 0);
-    });
-  } else {
-    parallel_for(cases.size() * nf, jobs, [&](std::size_t t) {
-      const std::size_t k = t / nf, i = t % nf;
-      if (prepared[k].empty) return run_point(k, i, nullptr, true);
-      coupling::CoupledSystem system(*prepared[k].structure, prepared[k].beds, prepared[k].setups);
-      run_point(k, i, &system, true);
-    });
-  }
+  hooks.progress = &progress;
+  study.run(study.jobs(), hooks);
   progress.finish();
-  for (auto& cr : r.cases) finish_case(cr, r);
-  r.summaries = summarise_cases(r.cases, seeds.size());
-  r.reference_structure = nullptr;  // the structures live only during the run
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  io::write_file_atomic(c.run.output + "/frf.csv", frf_csv(r, c));
-  io::write_file_atomic(c.run.output + "/energy.csv", energy_csv(r, c));
-  io::write_file_atomic(c.run.output + "/cases.csv", cases_csv(r, c));
-  io::write_file_atomic(c.run.output + "/runs.csv", runs_csv(r, c));
-  io::write_file_atomic(c.run.output + "/summary.json", frf_summary_json(r, c));
-  {
-    io::Table b({"frequency_Hz", "frf_displacement_per_unit_load"});
-    for (std::size_t i = 0; i < r.baseline_frequencies.size(); ++i)
-      b.add_row({io::Table::number(r.baseline_frequencies[i]), io::Table::number(r.baseline_amplitude[i])});
-    io::write_file_atomic(c.run.output + "/baseline.csv", b.csv());
-  }
-  double particle_steps = 0.0;
-  std::uint64_t steps = 0;
-  for (const auto& cr : r.cases)
-    for (const auto& p : cr.points) {
-      steps += p.steps;
-      particle_steps += static_cast<double>(p.steps) * static_cast<double>(cr.particles);
-    }
-  io::write_file_atomic(c.run.output + "/manifest.json",
-                        io::run_manifest(c, r.wall_seconds, steps, particle_steps, jobs));
-  if (options.plot && c.output.plot) io::plot_frf(c.run.output, r.parameters, options.quiet);
-  return r;
+  return study.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
 }  // namespace pdamp::study

@@ -13,6 +13,9 @@
 // damping ratio, and the dissipated power and its split at resonance; over the runs of a case,
 // the mean, the sample standard deviation and the number of fills K of each of these.
 #include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -22,6 +25,7 @@
 #include "pdamp/dem/time_step.hpp"
 #include "pdamp/study/frequency_point.hpp"
 #include "pdamp/study/frf_metrics.hpp"
+#include "pdamp/study/point_study.hpp"
 #include "pdamp/study/sample_statistics.hpp"
 #include "pdamp/study/study_cases.hpp"
 
@@ -79,13 +83,43 @@ struct FrfStudyResult {
   double wall_seconds = 0.0;
 };
 
-FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions& options);
+// The study as points and tasks (point_study.hpp). Construction builds the structures, chooses
+// every run's time step and lays out the tasks; a run's fill is poured and settled when a task of
+// that run first needs it (or by finish()), so a shard or a rank fills only the runs it computes.
+class FrfStudy : public PointStudy {
+ public:
+  FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options);
+  ~FrfStudy() override;
 
-// Tables written to the output folder (also used by tests).
-std::string frf_csv(const FrfStudyResult& r, const config::CaseConfig& c);
-std::string cases_csv(const FrfStudyResult& r, const config::CaseConfig& c);  // per case: mean, sd, K
-std::string runs_csv(const FrfStudyResult& r, const config::CaseConfig& c);   // per run (case x fill seed)
-std::string energy_csv(const FrfStudyResult& r, const config::CaseConfig& c);
-std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& c);
+  std::string point_label(std::size_t point) const override;
+  std::string point_identity(std::size_t point) const override;
+  std::uint64_t task_steps(std::size_t task) const override;
+
+  // The whole result, once every point is in (complete()); fills the runs not yet filled.
+  FrfStudyResult finish(double wall_seconds);
+  int jobs() const { return jobs_; }
+
+ protected:
+  void run_task(std::size_t task, const TaskContext& context) override;
+  void store(std::size_t point, std::string_view payload) override;
+
+ private:
+  struct Run;
+  void prepare(std::size_t run);
+
+  const config::CaseConfig& c_;
+  FrfStudyOptions options_;
+  int jobs_ = 1;
+  std::size_t nf_ = 0;
+  bool continuation_ = false;
+  SteadyStateRule rule_;
+  std::map<double, std::unique_ptr<coupling::CoupledStructure>> structures_;
+  std::vector<std::unique_ptr<Run>> runs_;
+  FrfStudyResult r_;  // filled as points come in
+};
+
+// Runs every point of the study in this process (threads) and returns the result; writes no
+// file (the writer is io/frf_output.hpp).
+FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions& options);
 
 }  // namespace pdamp::study

@@ -7,9 +7,6 @@
 #include <limits>
 
 #include "pdamp/core/error.hpp"
-#include "pdamp/io/atomic_file.hpp"
-#include "pdamp/io/table.hpp"
-#include "pdamp/io/vtk.hpp"
 #include "pdamp/study/harmonic.hpp"
 #include "pdamp/study/sample_statistics.hpp"
 
@@ -132,21 +129,8 @@ DamperPointResult run_drive_point(const PreparedDampers& prepared, const config:
   HarmonicAccumulator drive_force(p.frequency);
   Vec3 mean_force;
 
-  io::Table history({"time_s", "displacement_m", "velocity_m_per_s", "acceleration_m_per_s2", "wall_force_N",
-                     "wall_force_x_N", "wall_force_y_N", "wall_force_z_N", "kinetic_energy_J", "dissipated_J"});
-  io::PvdCollection pvd;
-  const std::string vtk_dir = o.output_folder.empty() ? "" : fmt::format("{}/vtk/point_{}", o.output_folder, point_index);
-  auto write_vtk = [&](std::uint64_t step, double t) {
-    for (std::size_t b = 0; b < nb; ++b) {
-      const std::string pf = fmt::format("particles_{}_{:09}.vtp", b, step);
-      const std::string wf = fmt::format("walls_{}_{:09}.vtp", b, step);
-      io::write_file_atomic(vtk_dir + "/" + pf, io::particles_vtp(beds[b].particles()));
-      io::write_file_atomic(vtk_dir + "/" + wf, io::cavity_vtp(beds[b].geometry(), beds[b].pose()));
-      pvd.add(t, pf, static_cast<int>(2 * b));
-      pvd.add(t, wf, static_cast<int>(2 * b + 1));
-    }
-  };
-  if (o.vtk_every > 0 && !vtk_dir.empty()) write_vtk(0, 0.0);
+  const std::unique_ptr<DrivePointObserver> observer = o.observer ? o.observer(point_index) : nullptr;
+  if (observer && o.vtk_every > 0) observer->snapshot(0, 0.0, beds);
 
   std::uint64_t k = 0, reported = 0;
   // One step of every bed; `block` (may be null) accumulates the step's wall force.
@@ -164,16 +148,14 @@ DamperPointResult run_drive_point(const PreparedDampers& prepared, const config:
       drive_force.add(t, -dot(wall_force, d));
       mean_force += wall_force;
     }
-    if (o.time_history && !o.output_folder.empty() && k % static_cast<std::uint64_t>(o.history_every) == 0) {
+    if (observer && o.time_history && k % static_cast<std::uint64_t>(o.history_every) == 0) {
       double ke = 0.0;
       for (const auto& bed : beds) ke += bed.energy_state().kinetic_translational + bed.energy_state().kinetic_rotational;
       const double x = p.amplitude * std::sin(w * t);
-      history.add_row({io::Table::number(t), io::Table::number(x), io::Table::number(p.amplitude * w * std::cos(w * t)),
-                       io::Table::number(-w * w * x), io::Table::number(dot(wall_force, d)),
-                       io::Table::number(wall_force.x), io::Table::number(wall_force.y), io::Table::number(wall_force.z),
-                       io::Table::number(ke), io::Table::number(ledger_sum().dissipated() - ledger_start.dissipated())});
+      observer->history({t, x, p.amplitude * w * std::cos(w * t), -w * w * x, dot(wall_force, d), wall_force.x,
+                         wall_force.y, wall_force.z, ke, ledger_sum().dissipated() - ledger_start.dissipated()});
     }
-    if (o.vtk_every > 0 && !vtk_dir.empty() && k % static_cast<std::uint64_t>(o.vtk_every) == 0) write_vtk(k, t);
+    if (observer && o.vtk_every > 0 && k % static_cast<std::uint64_t>(o.vtk_every) == 0) observer->snapshot(k, t, beds);
     if (on_steps && k % 1000 == 0) {
       on_steps(k - reported);
       reported = k;
@@ -229,9 +211,7 @@ DamperPointResult run_drive_point(const PreparedDampers& prepared, const config:
   const double residual = energy_sum() - energy_start + dissipated - work;
   r.balance_residual = dissipated > 0 ? residual / dissipated : residual;
 
-  if (o.time_history && !o.output_folder.empty())
-    io::write_file_atomic(fmt::format("{}/history_{}.csv", o.output_folder, point_index), history.csv());
-  if (!pvd.empty()) io::write_file_atomic(vtk_dir + "/bed.pvd", pvd.xml());
+  if (observer) observer->finished();
   return r;
 }
 

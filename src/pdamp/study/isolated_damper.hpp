@@ -19,7 +19,9 @@
 // of its own motion), with the block-to-block spread as standard errors of the window's mean,
 //   SE(P) = s(P_1..P_n) / sqrt(n),  SE(|F1|) = s(|F1|_1..|F1|_n) / sqrt(n)  (s: sample deviation).
 // A point not steady at max_cycles is reported with settled = false and its last relative change.
+#include <array>
 #include <cstdint>
+#include <memory>
 #include <functional>
 #include <string>
 #include <vector>
@@ -64,12 +66,27 @@ struct DamperPointResult {
   double force_amplitude_standard_error = 0.0;  // N, the same for |F1|
 };
 
+// Watches a drive point as it runs: what it is given becomes the time history and the ParaView
+// files of the point (written by io/drive_point_files.hpp, not by the study).
+class DrivePointObserver {
+ public:
+  virtual ~DrivePointObserver() = default;
+  // Every history_every steps: time, x, x', x'', F_bed along d, F_bed (x, y, z), the particles'
+  // kinetic energy and the energy they dissipated since the point started (SI units).
+  virtual void history(const std::array<double, 10>& row) = 0;
+  // At step 0 and every vtk_every steps: the beds.
+  virtual void snapshot(std::uint64_t step, double time, const std::vector<dem::ParticleBed>& beds) = 0;
+  // The point finished (not called for an abandoned one).
+  virtual void finished() = 0;
+};
+
 struct IsolatedDamperOptions {
   SteadyStateRule rule;
   bool time_history = false;
   std::int64_t history_every = 10;
   std::int64_t vtk_every = 0;
-  std::string output_folder;  // for histories and VTK files of this point; empty = none
+  // The observer of point `point_index`; none: nothing is recorded during points.
+  std::function<std::unique_ptr<DrivePointObserver>(std::size_t point_index)> observer;
 };
 
 // The settled beds of a case, ready to be driven (copied for every point).

@@ -6,12 +6,14 @@
 #include "pdamp/io/fill_json.hpp"
 #include "pdamp/io/json.hpp"
 #include "pdamp/io/table.hpp"
-#include "pdamp/study/damper_study.hpp"
+#include "pdamp/io/damper_tables.hpp"
 
-namespace pdamp::study {
+namespace pdamp::io {
+
+using namespace study;
 
 namespace {
-using io::Table;
+
 constexpr double kTwoPi = 6.283185307179586;
 
 // The figures averaged over seeds, with their column names.
@@ -84,7 +86,7 @@ std::string damper_summary_csv(const std::vector<DamperPointSummary>& summary) {
 }
 
 std::string damper_summary_json(const config::CaseConfig& c, const DamperStudyResult& r) {
-  io::JsonWriter j;
+  JsonWriter j;
   j.begin_object();
   j.value("case", c.source_file);
   j.value("kind", "isolated_damper");
@@ -116,7 +118,7 @@ std::string damper_summary_json(const config::CaseConfig& c, const DamperStudyRe
       j.value("fill_seed", static_cast<long long>(prep.fill_seed));
       j.value("name", prep.setups[k].name);
       j.value("cavity", prep.setups[k].geometry.describe());
-      io::fill_json(j, f);
+      fill_json(j, f);
       j.end_object();
     }
   j.end_array();
@@ -176,4 +178,4 @@ std::string damper_summary_json(const config::CaseConfig& c, const DamperStudyRe
   return j.str();
 }
 
-}  // namespace pdamp::study
+}  // namespace pdamp::io

@@ -9,12 +9,14 @@
 #include "pdamp/io/fill_json.hpp"
 #include "pdamp/io/json.hpp"
 #include "pdamp/io/table.hpp"
-#include "pdamp/study/frf_study.hpp"
+#include "pdamp/io/frf_tables.hpp"
 
-namespace pdamp::study {
+namespace pdamp::io {
+
+using namespace study;
 
 namespace {
-using io::Table;
+
 
 std::vector<std::string> parameter_columns(const FrfStudyResult& r, bool base) {
   std::vector<std::string> cols = {"case"};
@@ -160,8 +162,15 @@ std::string energy_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
   return t.csv();
 }
 
+std::string baseline_csv(const FrfStudyResult& r) {
+  Table b({"frequency_Hz", "frf_displacement_per_unit_load"});
+  for (std::size_t i = 0; i < r.baseline_frequencies.size(); ++i)
+    b.add_row({Table::number(r.baseline_frequencies[i]), Table::number(r.baseline_amplitude[i])});
+  return b.csv();
+}
+
 std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& c) {
-  io::JsonWriter j;
+  JsonWriter j;
   j.begin_object();
   j.value("case_file", c.source_file);
   j.value("kind", "frequency_response");
@@ -190,7 +199,7 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
     j.begin_array("fills");
     for (const auto& f : cr.fills) {
       j.begin_object();
-      io::fill_json(j, f);
+      fill_json(j, f);
       j.end_object();
     }
     j.end_array();
@@ -267,4 +276,4 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
   return j.str();
 }
 
-}  // namespace pdamp::study
+}  // namespace pdamp::io

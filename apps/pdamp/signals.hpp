@@ -1,0 +1,14 @@
+#pragma once
+// SIGINT and SIGTERM during a run: the first one sets a flag (the only thing the handler does);
+// the study sees it, abandons the points in progress at their next cycle, the finished points
+// are already in the folder's journal, and the program exits non-zero saying how to resume.
+// The handler is installed with SA_RESETHAND, so a second signal takes its default action and
+// stops the program at once; result files are written atomically, so none is ever half-written.
+#include <atomic>
+
+namespace pdamp::cli {
+
+// Installs the handlers and returns the flag: 0 until a signal arrives, then its number.
+const std::atomic<int>& install_stop_handlers();
+
+}  // namespace pdamp::cli

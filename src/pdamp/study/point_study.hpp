@@ -1,0 +1,99 @@
+#pragma once
+// A study as a set of points and the tasks that compute them, whoever runs them: this process's
+// threads, a shard of a job array, or the ranks of an MPI job. The study only computes; finished
+// points leave it as bytes (point_codec.hpp) through `on_point`, and the writer (io, apps) decides
+// what is stored where. Points come back in with accept() (from a result folder's journal, a
+// shard's folder, another rank), so a study whose points are all in hand is assembled without
+// running anything.
+//   point: one result row set (a run, i.e. a case on one fill seed, at one frequency or drive
+//          point); points are numbered run-major: index = run x points_per_run + point.
+//   task:  the unit of work: one point, or a whole continuation branch (a sweep up or down
+//          carries its state from one frequency to the next, so its points run in order, on
+//          one worker). A task is finished when all its points are.
+// Serial runs are bitwise repeatable: every task starts from its run's settled beds, so results
+// do not depend on which worker runs it or in which order.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "pdamp/core/progress.hpp"
+
+namespace pdamp::study {
+
+struct StudyTask {
+  std::vector<std::size_t> points;  // run in this order
+  double cost = 0.0;                // expected particle-steps (check's estimate), for scheduling
+};
+
+// Thrown inside a point when a stop is requested: the point is abandoned (never recorded).
+struct PointInterrupted {};
+
+struct TaskHooks {
+  // The next task to run, or none: called from the worker threads, one at a time.
+  std::function<std::optional<std::size_t>()> next_task;
+  // A point finished (its encoded result): called one at a time, in finishing order.
+  std::function<void(std::size_t point, const std::string& payload)> on_point;
+  // Polled during points (about once per cycle); true stops every worker at once, abandoning
+  // the points in progress.
+  const std::atomic<int>* stop = nullptr;  // non-zero: stop (the signal number, from the program)
+  Progress* progress = nullptr;  // told of steps done; may be null
+};
+
+class PointStudy {
+ public:
+  virtual ~PointStudy() = default;
+
+  const std::vector<StudyTask>& tasks() const { return tasks_; }
+  std::size_t point_count() const { return have_.size(); }
+  // What the point is ("case 2 seed 1 f = 60 Hz"), for logs.
+  virtual std::string point_label(std::size_t point) const = 0;
+  // What identifies the point's inputs among the cases of a study (case parameters, fill seed,
+  // frequency, amplitude and time step, as exact bits): a finished point of a changed case
+  // (--restart) is reused only where this is unchanged.
+  virtual std::string point_identity(std::size_t point) const = 0;
+  // Expected steps of a task (for the progress line).
+  virtual std::uint64_t task_steps(std::size_t task) const = 0;
+
+  // Takes a finished point's result; throws pdamp::Error on a payload of another layout.
+  void accept(std::size_t point, std::string_view payload);
+  bool has(std::size_t point) const { return have_.at(point) != 0; }
+  bool task_done(std::size_t task) const;
+  bool complete() const;
+  std::size_t points_done() const;
+
+  // Runs the tasks handed out by hooks.next_task on `jobs` threads until none is left. Returns
+  // false when stopped (hooks.stop); rethrows the first error once every thread has joined.
+  bool run(int jobs, const TaskHooks& hooks);
+
+ protected:
+  // Sizes the point table; called once by the derived study's constructor.
+  void set_tasks(std::vector<StudyTask> tasks, std::size_t points);
+  // What a running task reports to: `done(point, payload)` for each point as it finishes,
+  // `on_steps(n)` for progress (it throws PointInterrupted when a stop is requested), and
+  // `add_total(n)` when a point needs more steps than task_steps() expected (an honest ETA).
+  struct TaskContext {
+    std::function<void(std::size_t, std::string)> done;
+    std::function<void(std::uint64_t)> on_steps;
+    std::function<void(std::uint64_t)> add_total;
+  };
+  virtual void run_task(std::size_t task, const TaskContext& context) = 0;
+  virtual void store(std::size_t point, std::string_view payload) = 0;
+
+ private:
+  std::vector<StudyTask> tasks_;
+  std::vector<char> have_;
+};
+
+// Tasks in the order a scheduler hands them out: the largest cost first (ties by index), so the
+// longest points do not start last.
+std::vector<std::size_t> longest_first(const std::vector<StudyTask>& tasks);
+
+// The tasks of shard `index` (1-based) of `count`: the longest-first list dealt greedily to the
+// least loaded shard (ties to the lowest), a deterministic split of the work by its estimate.
+std::vector<std::size_t> shard_tasks(const std::vector<StudyTask>& tasks, std::size_t index, std::size_t count);
+
+}  // namespace pdamp::study
