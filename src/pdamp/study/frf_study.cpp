@@ -56,6 +56,8 @@ void finish_case(CaseResult& cr, const FrfStudyResult& r) {
   cr.reference_peak = peak_metrics(f, ref).amplitude * cr.info.amplitude;
   cr.reduction_db = reduction_db(cr.peak.amplitude, cr.reference_peak);
   cr.reduction_percent = reduction_percent(cr.peak.amplitude, cr.reference_peak);
+  cr.exact_reference_peak = r.baseline_peak.amplitude * cr.info.amplitude;
+  cr.reduction_exact_db = reduction_db(cr.peak.amplitude, cr.exact_reference_peak);
   double best = 1e300;
   for (std::size_t i = 0; i < cr.points.size(); ++i) {
     const double d = std::abs(cr.points[i].frequency - cr.peak.frequency);
@@ -112,7 +114,8 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) 
     r_.baseline_frequencies.push_back(f);
     r_.baseline_amplitude.push_back(std::abs(coupling::linear_response(base, f).at(0)));
   }
-  r_.baseline_peak = peak_metrics(r_.baseline_frequencies, r_.baseline_amplitude);
+  r_.baseline_peak = exact_peak_metrics([&](double f) { return std::abs(coupling::linear_response(base, f).at(0)); },
+                                        fmin, fmax, r_.frequencies_hz);
 
   // The step of every run (from the empty structure's linear cavity speeds: no fill needed).
   for (auto& run : runs_) {

@@ -8,6 +8,15 @@
 
 namespace pdamp::study {
 
+// A field added to a result struct must be added to its list below (and kPointCodecVersion
+// bumped): these sizes (x86-64, libstdc++) catch a struct that grew without its codec.
+#if defined(__x86_64__) && defined(__GLIBCXX__)
+static_assert(sizeof(FrequencyPointResult) == 272,
+              "FrequencyPointResult changed: update point_codec.cpp and kPointCodecVersion");
+static_assert(sizeof(DamperPointResult) == 272,
+              "DamperPointResult changed: update point_codec.cpp and kPointCodecVersion");
+#endif
+
 namespace {
 
 // Writes or reads the same fields in the same order (one list per struct, below).
@@ -19,6 +28,7 @@ class Writer {
   void operator()(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
   void operator()(std::uint64_t v) { u64(v); }
   void operator()(bool v) { u64(v ? 1u : 0u); }
+  void operator()(int v) { u64(static_cast<std::uint64_t>(static_cast<std::int64_t>(v))); }
   std::string take() { return std::move(out_); }
 
  private:
@@ -38,6 +48,7 @@ class Reader {
   void operator()(double& v) { v = std::bit_cast<double>(u64()); }
   void operator()(std::uint64_t& v) { v = u64(); }
   void operator()(bool& v) { v = u64() != 0; }
+  void operator()(int& v) { v = static_cast<int>(static_cast<std::int64_t>(u64())); }
   void finish() const {
     if (pos_ != in_.size()) throw Error("point record: payload longer than its layout (another version?)");
   }
@@ -76,6 +87,7 @@ void fields(A& a, FrequencyPointResult& r) {
   fields(a, e.particle_particle);
   fields(a, e.particle_wall);
   a(e.exchange_work);
+  a(e.dashpot);
   a(e.balance_residual);
   a(e.block_time);
   for (ResponseMeasure& m : r.responses) {
@@ -85,6 +97,15 @@ void fields(A& a, FrequencyPointResult& r) {
     a(m.peak_displacement);
     a(m.rms_displacement);
   }
+  a(r.blocks);
+  for (double& v : r.displacement_spread) a(v);
+  a(r.settle_change);
+  a(r.damping.loss_factor);
+  a(r.damping.damper_loss_factor);
+  a(r.damping.equivalent_viscous_ratio);
+  a(r.damping.mode);
+  a(r.damping.effective_mass);
+  a(r.damping.effective_damping);
 }
 
 template <typename A>
@@ -126,6 +147,7 @@ void fields(A& a, DamperPointResult& r) {
 std::string encode_point(const FrequencyPointResult& r) {
   Writer w;
   w.u64(r.responses.size());
+  w.u64(r.displacement_spread.size());
   FrequencyPointResult copy = r;
   fields(w, copy);
   return w.take();
@@ -134,9 +156,11 @@ std::string encode_point(const FrequencyPointResult& r) {
 FrequencyPointResult decode_frequency_point(std::string_view bytes) {
   Reader rd(bytes);
   FrequencyPointResult r;
-  const std::uint64_t n = rd.u64();
-  if (n > bytes.size() / 8) throw Error("point record: response count beyond its length (corrupt)");
+  const std::uint64_t n = rd.u64(), spread = rd.u64();
+  if (n > bytes.size() / 8 || spread > bytes.size() / 8)
+    throw Error("point record: response count beyond its length (corrupt)");
   r.responses.resize(static_cast<std::size_t>(n));
+  r.displacement_spread.resize(static_cast<std::size_t>(spread));
   fields(rd, r);
   rd.finish();
   return r;
