@@ -228,8 +228,14 @@ Action add_run_command(CLI::App& app) {
     if (mpi.rank() > 0) {
       RunOptions worker = o;
       worker.quiet = true;
-      const auto driver = make_driver(c, worker);
-      mpi_work(driver->study(), driver->jobs(), stop);
+      std::unique_ptr<StudyDriver> driver;
+      try {
+        driver = make_driver(c, worker);
+      } catch (...) {
+        mpi_work(nullptr, 0, stop);  // rank 0 meets the same error: just say goodbye
+        throw;
+      }
+      mpi_work(&driver->study(), driver->jobs(), stop);
       return 0;
     }
     const auto driver = make_driver(c, o);

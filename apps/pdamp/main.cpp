@@ -2,6 +2,8 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <map>
 
 #include "commands.hpp"
@@ -24,13 +26,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  // Under mpirun every rank meets the same input error: rank 0 alone reports it.
+  const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
+  if (rank == nullptr) rank = std::getenv("PMI_RANK");
+  const bool report = rank == nullptr || std::string(rank) == "0";
   try {
     for (const CLI::App* sub : app.get_subcommands()) return actions.at(sub)();
   } catch (const pdamp::Error& e) {
-    std::fprintf(stderr, "pdamp: error: %s\n", e.what());
+    if (report) std::fprintf(stderr, "pdamp: error: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "pdamp: internal error: %s\n", e.what());
+    if (report) std::fprintf(stderr, "pdamp: internal error: %s\n", e.what());
     return 3;
   }
   return 0;

@@ -104,7 +104,11 @@ void mpi_coordinate(study::PointStudy& s, const std::vector<std::size_t>& todo, 
   if (!failure.empty()) throw SimulationError(failure);
 }
 
-void mpi_work(study::PointStudy& s, int jobs, const std::atomic<int>& stop) {
+void mpi_work(study::PointStudy* s, int jobs, const std::atomic<int>& stop) {
+  if (s == nullptr) {
+    MPI_Send(nullptr, 0, MPI_BYTE, 0, kBye, MPI_COMM_WORLD);
+    return;
+  }
   std::mutex mpi;  // one thread at a time talks to MPI
   int provided = 0;
   MPI_Query_thread(&provided);
@@ -135,7 +139,7 @@ void mpi_work(study::PointStudy& s, int jobs, const std::atomic<int>& stop) {
   };
   hooks.stop = &stop;
   try {
-    s.run(jobs, hooks);
+    s->run(jobs, hooks);
   } catch (const std::exception& e) {
     const std::string what = e.what();
     std::lock_guard lock(mpi);
@@ -160,7 +164,7 @@ void mpi_coordinate(study::PointStudy&, const std::vector<std::size_t>&, const P
   throw Error("this pdamp was built without MPI");
 }
 
-void mpi_work(study::PointStudy&, int, const std::atomic<int>&) { throw Error("this pdamp was built without MPI"); }
+void mpi_work(study::PointStudy*, int, const std::atomic<int>&) { throw Error("this pdamp was built without MPI"); }
 
 #endif
 

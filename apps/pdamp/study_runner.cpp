@@ -88,6 +88,22 @@ int run_in_folder(const config::CaseConfig& c, StudyDriver& driver, const RunOpt
   const std::string manifest_name = sharded ? fmt::format("manifest.{}.json", tag) : "manifest.json";
   study::PointStudy& s = driver.study();
   const io::PointJournal journal(folder);
+  // An MPI job's workers wait for rank 0's tasks: if rank 0 fails before handing any out, it
+  // still tells every worker to stop, so that the job ends with the error instead of hanging.
+  struct ReleaseWorkers {
+    study::PointStudy& s;
+    const std::atomic<int>& stop;
+    int ranks;
+    bool armed = true;
+    ~ReleaseWorkers() {
+      if (!armed || ranks <= 1) return;
+      try {
+        mpi_coordinate(s, {}, [](std::size_t, const std::string&) {}, stop, ranks, true);
+      } catch (...) {
+        // the error already on its way out is the one to report
+      }
+    }
+  } release{s, stop, ranks};
 
   // 1. What the folder holds.
   const io::FolderState st = io::inspect_folder(folder);
@@ -157,6 +173,8 @@ int run_in_folder(const config::CaseConfig& c, StudyDriver& driver, const RunOpt
                sharded ? fmt::format(" of shard {}/{} ({} points)", o.shard, o.shards, scope_points) : "",
                ranks > 1 ? fmt::format(" on {} worker ranks", ranks - 1) : "");
   }
+
+  release.armed = false;  // from here on, the workers are handed tasks (or told to stop) below
 
   // 3. Run them, recording each finished point at once.
   std::size_t finished_now = 0;

@@ -66,7 +66,8 @@ int merge_folders(const std::vector<std::string>& folders, const std::string& ou
 using PointSink = std::function<void(std::size_t point, const std::string& payload)>;
 void mpi_coordinate(study::PointStudy& s, const std::vector<std::size_t>& todo, const PointSink& on_point,
                     const std::atomic<int>& stop, int ranks, bool quiet);
-// A worker rank: runs the tasks rank 0 hands out on its threads, sends the results back.
-void mpi_work(study::PointStudy& s, int jobs, const std::atomic<int>& stop);
+// A worker rank: runs the tasks rank 0 hands out on its threads, sends the results back (null:
+// this rank cannot take part, it only tells rank 0 so).
+void mpi_work(study::PointStudy* s, int jobs, const std::atomic<int>& stop);
 
 }  // namespace pdamp::cli
