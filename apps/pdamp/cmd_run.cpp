@@ -209,6 +209,9 @@ Action add_run_command(CLI::App& app) {
     RunOptions o;
     o.start = a->fresh ? RunOptions::Start::Fresh : a->restart ? RunOptions::Start::Restart : RunOptions::Start::Resume;
     if (!a->shard.empty()) parse_shard(a->shard, o);
+    if (o.shards > 0 && o.start != RunOptions::Start::Resume)
+      throw InputError("--shard: --fresh and --restart would move the other shards' results aside too; start the "
+                       "shards in a new folder instead");
     o.jobs = a->jobs;
     o.quiet = a->quiet;
     o.verbose = a->verbose;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -266,6 +267,12 @@ int merge_folders(const std::vector<std::string>& folders, const std::string& ou
   settings.push_back(fmt::format("run.output=\"{}\"", quoted));
   const config::CaseConfig c = config::read_case_text(io::read_text_file(input / "case.toml"), case_path, settings);
   const std::string hash = io::results_hash(c);
+  if (std::find(folders.begin(), folders.end(), out) == folders.end()) {
+    const io::FolderState st = io::inspect_folder(out);
+    if (st.has_results && st.hash != hash)
+      throw InputError(fmt::format("merge: {} holds other results (results hash {}, the shards' {}); choose another "
+                                   "--output", out, st.hash.empty() ? "unknown" : st.hash, hash));
+  }
   RunOptions o;
   o.jobs = jobs;
   o.quiet = quiet;
