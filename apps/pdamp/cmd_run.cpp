@@ -11,6 +11,7 @@
 #include "pdamp/config/case_config.hpp"
 #include "pdamp/core/error.hpp"
 #include "pdamp/io/atomic_file.hpp"
+#include "pdamp/io/coupled_recording.hpp"
 #include "pdamp/io/drive_point_files.hpp"
 #include "pdamp/io/study_output.hpp"
 #include "pdamp/study/damper_study.hpp"
@@ -37,6 +38,7 @@ struct RunArgs {
 
 void print_frequency_response(const study::FrfStudyResult& r, const config::CaseConfig& c) {
   for (const auto& n : r.notes) fmt::print("{}\n", n);
+  if (!r.recording_note.empty()) fmt::print("{}\n", r.recording_note);
   // The settled beds, one line each (order and packing: a poured bed is random, a lattice one not).
   for (const auto& cr : r.cases)
     for (std::size_t k = 0; k < cr.fills.size(); ++k) {
@@ -104,7 +106,7 @@ static void print_damper_table(const study::DamperStudyResult& r, const config::
 
 class FrfDriver : public StudyDriver {
  public:
-  FrfDriver(const config::CaseConfig& c, const RunOptions& o) : c_(c), o_(o), study_(c, options(o)) {}
+  FrfDriver(const config::CaseConfig& c, const RunOptions& o) : c_(c), o_(o), study_(c, options(c, o)) {}
   study::PointStudy& study() override { return study_; }
   int jobs() const override { return study_.jobs(); }
   void write_results(const io::ManifestInfo& m) override {
@@ -114,11 +116,16 @@ class FrfDriver : public StudyDriver {
   }
 
  private:
-  static study::FrfStudyOptions options(const RunOptions& o) {
+  static study::FrfStudyOptions options(const config::CaseConfig& c, const RunOptions& o) {
     study::FrfStudyOptions f;
     f.jobs = o.jobs;
     f.quiet = o.quiet;
     f.plot = o.plot;
+    // The recorded point's files, written by the worker that ran it (under MPI: on its rank).
+    const std::string folder = c.run.output;
+    f.on_recording = [folder](const study::PointRecording& r) {
+      if (!r.empty()) io::write_recording(folder, r);
+    };
     return f;
   }
   const config::CaseConfig& c_;

@@ -6,6 +6,7 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "pdamp/core/error.hpp"
 #include "pdamp/core/parallel.hpp"
@@ -129,6 +130,25 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) 
     run->time_step = dem::choose_time_step(run->info.config.run, run->setups, v_max, c.source_file);
   }
 
+  // The recorded point (output.time_history, output.vtk_every): one run, one frequency.
+  recording_ = RecordingRequest{c.output.time_history, static_cast<std::uint64_t>(c.output.history_every),
+                                static_cast<std::uint64_t>(c.output.vtk_every), c.output.record_cycles};
+  record_run_ = static_cast<std::size_t>(c.output.record_run);
+  if (recording_.any()) {
+    if (record_run_ >= runs_.size())
+      throw InputError(fmt::format("{}: output.record_run = {}: the study has {} run(s), allowed 0 .. {}", c.source_file,
+                                   record_run_, runs_.size(), runs_.size() - 1));
+    const double target = c.output.record_frequency > 0 ? c.output.record_frequency : r_.baseline_peak.frequency;
+    for (std::size_t i = 1; i < nf_; ++i)
+      if (std::abs(c.sweep.frequencies[i] - target) < std::abs(c.sweep.frequencies[record_point_] - target))
+        record_point_ = i;
+    r_.recording_note = runs_[record_run_]->empty
+                            ? fmt::format("output: run {} holds no particles (a linear point): nothing to record; "
+                                          "choose another with output.record_run", record_run_)
+                            : fmt::format("output: recording run {} at {:.6g} Hz", record_run_,
+                                          c.sweep.frequencies[record_point_]);
+  }
+
   r_.cases.resize(runs_.size());
   for (std::size_t k = 0; k < runs_.size(); ++k) {
     CaseResult& cr = r_.cases[k];
@@ -224,9 +244,24 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
       used += n;
       context.on_steps(n);
     };
-    context.done(points[j], encode_point(run_frequency_point(system, f, run.info.amplitude, run.time_step.dt, rule_,
-                                                             !continuation_ || j == 0, on_steps,
-                                                             c_.run.dem_substeps)));
+    std::optional<PointRecorder> recorder;
+    if (recording_.any() && k == record_run_ && points[j] % nf_ == record_point_) {
+      const auto spc =
+          static_cast<std::uint64_t>(std::ceil(1.0 / (f * run.time_step.dt * c_.run.dem_substeps) - 1e-9));
+      recorder.emplace(recording_, f, spc);
+    }
+    const FrequencyPointResult result =
+        run_frequency_point(system, f, run.info.amplitude, run.time_step.dt, rule_, !continuation_ || j == 0,
+                            on_steps, c_.run.dem_substeps, recorder ? &*recorder : nullptr);
+    if (recorder) {
+      PointRecording rec = recorder->take();
+      rec.run = k;
+      for (const auto& q : c_.responses) rec.response_names.push_back(q.name);
+      if (options_.on_recording) options_.on_recording(rec);
+      std::lock_guard lock(recording_mutex_);
+      r_.recording = std::move(rec);
+    }
+    context.done(points[j], encode_point(result));
   }
 }
 

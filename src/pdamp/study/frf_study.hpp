@@ -13,6 +13,7 @@
 // damping ratio, and the dissipated power and its split at resonance; over the runs of a case,
 // the mean, the sample standard deviation and the number of fills K of each of these.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -24,6 +25,7 @@
 #include "pdamp/dem/filling.hpp"
 #include "pdamp/dem/time_step.hpp"
 #include "pdamp/study/frequency_point.hpp"
+#include "pdamp/study/point_recording.hpp"
 #include "pdamp/study/frf_metrics.hpp"
 #include "pdamp/study/point_study.hpp"
 #include "pdamp/study/sample_statistics.hpp"
@@ -69,6 +71,10 @@ struct FrfStudyOptions {
   int jobs = 0;
   bool quiet = false;
   bool plot = true;
+  // Told of the recorded point (output.time_history, output.vtk_every) as soon as it finishes,
+  // by the worker that ran it (io/coupled_recording.hpp writes it); it is also kept in the result
+  // when it was computed in this process.
+  std::function<void(const PointRecording&)> on_recording;
 };
 
 struct FrfStudyResult {
@@ -82,6 +88,8 @@ struct FrfStudyResult {
   std::vector<double> baseline_amplitude;    // empty structure, per unit excitation, first response
   PeakMetrics baseline_peak;                 // per unit excitation, maximised on the modal FRF
   const coupling::CoupledStructure* reference_structure = nullptr;  // valid during the run
+  PointRecording recording;              // output.time_history / vtk_every: the recorded point
+  std::string recording_note;            // what was recorded, or why nothing was
   double wall_seconds = 0.0;
 };
 
@@ -111,6 +119,9 @@ class FrfStudy : public PointStudy {
 
   const config::CaseConfig& c_;
   FrfStudyOptions options_;
+  RecordingRequest recording_;
+  std::size_t record_run_ = 0, record_point_ = 0;
+  std::mutex recording_mutex_;
   int jobs_ = 1;
   std::size_t nf_ = 0;
   bool continuation_ = false;
