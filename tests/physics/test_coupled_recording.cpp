@@ -11,6 +11,7 @@
 
 #include "pdamp/config/case_config.hpp"
 #include "pdamp/io/atomic_file.hpp"
+#include "pdamp/io/coupled_recording.hpp"
 #include "pdamp/study/frf_study.hpp"
 
 namespace pdamp {
@@ -81,6 +82,7 @@ TEST(CoupledRecording, HistoriesBalanceAndVtkFilesAreWellFormed) {
   o.plot = false;
   const auto r = study::run_frf_study(c, o);
   ASSERT_FALSE(r.recording.empty()) << r.recording_note;
+  io::write_recording(folder, r.recording);  // the study computes; the writer writes
   EXPECT_EQ(r.recording.frequency, 46.0);
 
   // History: header, rows, and the ledger. Between the first and the last row,
