@@ -13,6 +13,10 @@
 // damping ratio, and the dissipated power and its split at resonance; over the runs of a case,
 // the mean, the sample standard deviation and the number of fills K of each of these.
 #include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -23,6 +27,7 @@
 #include "pdamp/study/frequency_point.hpp"
 #include "pdamp/study/point_recording.hpp"
 #include "pdamp/study/frf_metrics.hpp"
+#include "pdamp/study/point_study.hpp"
 #include "pdamp/study/sample_statistics.hpp"
 #include "pdamp/study/study_cases.hpp"
 
@@ -66,6 +71,10 @@ struct FrfStudyOptions {
   int jobs = 0;
   bool quiet = false;
   bool plot = true;
+  // Told of the recorded point (output.time_history, output.vtk_every) as soon as it finishes,
+  // by the worker that ran it (io/coupled_recording.hpp writes it); it is also kept in the result
+  // when it was computed in this process.
+  std::function<void(const PointRecording&)> on_recording;
 };
 
 struct FrfStudyResult {
@@ -84,13 +93,46 @@ struct FrfStudyResult {
   double wall_seconds = 0.0;
 };
 
-FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions& options);
+// The study as points and tasks (point_study.hpp). Construction builds the structures, chooses
+// every run's time step and lays out the tasks; a run's fill is poured and settled when a task of
+// that run first needs it (or by finish()), so a shard or a rank fills only the runs it computes.
+class FrfStudy : public PointStudy {
+ public:
+  FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options);
+  ~FrfStudy() override;
 
-// Tables written to the output folder (also used by tests).
-std::string frf_csv(const FrfStudyResult& r, const config::CaseConfig& c);
-std::string cases_csv(const FrfStudyResult& r, const config::CaseConfig& c);  // per case: mean, sd, K
-std::string runs_csv(const FrfStudyResult& r, const config::CaseConfig& c);   // per run (case x fill seed)
-std::string energy_csv(const FrfStudyResult& r, const config::CaseConfig& c);
-std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& c);
+  std::string point_label(std::size_t point) const override;
+  std::string point_identity(std::size_t point) const override;
+  std::uint64_t task_steps(std::size_t task) const override;
+
+  // The whole result, once every point is in (complete()); fills the runs not yet filled.
+  FrfStudyResult finish(double wall_seconds);
+  int jobs() const { return jobs_; }
+
+ protected:
+  void run_task(std::size_t task, const TaskContext& context) override;
+  void store(std::size_t point, std::string_view payload) override;
+
+ private:
+  struct Run;
+  void prepare(std::size_t run);
+
+  const config::CaseConfig& c_;
+  FrfStudyOptions options_;
+  RecordingRequest recording_;
+  std::size_t record_run_ = 0, record_point_ = 0;
+  std::mutex recording_mutex_;
+  int jobs_ = 1;
+  std::size_t nf_ = 0;
+  bool continuation_ = false;
+  SteadyStateRule rule_;
+  std::map<double, std::unique_ptr<coupling::CoupledStructure>> structures_;
+  std::vector<std::unique_ptr<Run>> runs_;
+  FrfStudyResult r_;  // filled as points come in
+};
+
+// Runs every point of the study in this process (threads) and returns the result; writes no
+// file (the writer is io/frf_output.hpp).
+FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions& options);
 
 }  // namespace pdamp::study
