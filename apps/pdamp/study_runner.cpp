@@ -127,9 +127,8 @@ int run_in_folder(const config::CaseConfig& c, StudyDriver& driver, const RunOpt
                             "moves them to previous.<n>; or choose another --output",
                             folder.string()));
   } else if (has_results && old_hash != hash) {
-    throw Error(fmt::format("{}: holds the results of another configuration (results hash {}, this case {}); "
-                            "--fresh moves them to previous.<n> and starts over, --restart also keeps the finished "
-                            "points whose inputs are unchanged; or choose another --output",
+    throw Error(fmt::format("{}: holds another case's results (hash {}, this case {}); --fresh moves them "
+                            "aside, --restart also keeps its unchanged points; or another --output",
                             folder.string(), old_hash, hash));
   } else if (has_results) {
     reused = take_records(s, earlier, hash, false, nullptr);

@@ -15,7 +15,7 @@ changed=(--set "sweep.frequencies=[16.0, 17.0, 18.0, 19.0, 20.0, 21.0, 22.0]")
 
 run -o "$work/out" -q
 if run -o "$work/out" -q "${changed[@]}" 2> "$work/refused.err"; then echo "FAIL: mixed two cases"; exit 1; fi
-grep -q "holds the results of another configuration.*--fresh.*--restart" "$work/refused.err" \
+grep -q "holds another case.s results.*--fresh.*--restart" "$work/refused.err" \
   || { echo "FAIL: unclear refusal:"; cat "$work/refused.err"; exit 1; }
 (( $(wc -l < "$work/refused.err") == 1 )) || { echo "FAIL: more than one line"; cat "$work/refused.err"; exit 1; }
 
