@@ -5,6 +5,8 @@ GRID j * 21 + i + 1 at (10 i, 10 j, 0) mm), E = 210000 MPa, nu = 0.3, rho = 7.85
 the edge x = 0 clamped by SPC1 set 1 (selected by the case control).
   plate_200x60x3_quads.bdf  120 CQUAD4
   plate_200x60x3_tria.bdf   240 CTRIA3, each quad split along its diagonal G1-G3
+  plate_200x60x3_quads_40x12.bdf  the same plate on a 40 x 12 mesh (480 CQUAD4, 5 mm), for the
+                            comparison of ten modes with CalculiX
 Run from this folder: python3 write_plate_bdf.py"""
 
 NX, NY, DX, DY = 20, 6, 10.0, 10.0
@@ -37,7 +39,7 @@ def node(i, j):
 
 def deck(triangles):
     kind = "CTRIA3 (each quad split along G1-G3)" if triangles else "CQUAD4"
-    out = ["$ 200 x 60 x 3 mm steel plate, 20 x 6 %s, clamped at x = 0. Units: mm, t, s, N, MPa.\n" % kind,
+    out = ["$ 200 x 60 x 3 mm steel plate, %d x %d %s, clamped at x = 0. Units: mm, t, s, N, MPa.\n" % (NX, NY, kind),
            "$ Written by tests/data/write_plate_bdf.py.\n",
            "SOL 103\nCEND\nTITLE = PLATE 200X60X3\nSPC = 1\nMETHOD = 10\nDISPLACEMENT = ALL\nBEGIN BULK\n",
            card("EIGRL", 10, None, None, 10),
@@ -70,3 +72,6 @@ if __name__ == "__main__":
     for name, tri in (("plate_200x60x3_quads.bdf", False), ("plate_200x60x3_tria.bdf", True)):
         with open(name, "w") as f:
             f.write(deck(tri))
+    NX, NY, DX, DY = 40, 12, 5.0, 5.0
+    with open("plate_200x60x3_quads_40x12.bdf", "w") as f:
+        f.write(deck(False))

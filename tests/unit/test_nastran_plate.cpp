@@ -12,8 +12,10 @@
 
 #include "pdamp/fem/assembly.hpp"
 #include "pdamp/fem/builders.hpp"
+#include "pdamp/fem/frf.hpp"
 #include "pdamp/fem/mesh/nastran_reader.hpp"
 #include "pdamp/fem/modal_solver.hpp"
+#include "pdamp/study/frf_metrics.hpp"
 #include "unit/nastran_test_decks.hpp"
 
 namespace {
@@ -140,6 +142,63 @@ TEST(NastranPlate, TrianglesGiveTheBuiltInPlatesModes) {
               max_relative(a, b));
   EXPECT_LT(max_relative(a, b), 0.01) << "triangles " << a.transpose() / (2 * std::numbers::pi) << " Hz, quads "
                                       << b.transpose() / (2 * std::numbers::pi);
+}
+
+// The tip FRF (force and response along z at the free edge's centre (0.2, 0.03) m, modal damping
+// 0.01, the first six modes) of the plate read from the BDF against the built-in plate.
+struct TipFrf {
+  ModalModel modes;
+  int node = 0;
+  double amplitude(double f) const {
+    Vector6 z = Vector6::Zero();
+    z[2] = 1.0;
+    return frequency_response(modes, node, z, node, z, {f}, ResponseKind::Displacement).at(0).amplitude();
+  }
+};
+
+TipFrf tip_frf(const Model& m) {
+  ModalOptions o;
+  o.count = 6;
+  o.damping.ratio = 0.01;
+  return {solve_modes(m, o), 3 * 21 + 20};  // node j * 21 + i of the tip's centre i = 20, j = 3
+}
+
+TEST(NastranPlate, QuadsGiveTheBuiltInPlatesFrf) {
+  // The same mesh and the same modes (to 1e-9): the FRF agrees to the same order at every
+  // frequency, resonances included; 1e-6 is far inside the 1 % asked of a read mesh.
+  const TipFrf a = tip_frf(mesh::read_nastran_file(kData + "plate_200x60x3_quads.bdf", UnitSystem::MmTonneSecond).model);
+  const TipFrf b = tip_frf(builtin_plate());
+  double worst = 0;
+  for (int i = 0; i <= 400; ++i) {
+    const double f = 20.0 + 3.0 * i;  // 20 .. 1220 Hz: modes 1-5
+    worst = std::max(worst, std::abs(a.amplitude(f) / b.amplitude(f) - 1.0));
+  }
+  std::printf("quads read from the BDF against the built-in plate, tip FRF 20-1220 Hz: max relative difference %.2e\n", worst);
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(NastranPlate, TrianglesGiveTheBuiltInPlatesResonances) {
+  // Triangles (same nodes): a 0.8 % shift of a natural frequency moves the FRF near that mode by
+  // far more than 1 % (the curve is steep there), so what must agree within 1 % is the FRF's
+  // shape, its resonances: the exact peaks of modes 1 and 2 (bending, the ones a tip force drives),
+  // frequency and amplitude, maximised on each modal FRF. Measured at the tip's centre line (a
+  // node of torsion): at the tip's corner the second peak differs by 6 %, because this deck splits
+  // every quad along the same diagonal, which couples the second bending mode slightly with the
+  // first torsion mode 30 Hz above it, and the corner sees torsion (0.014 % and 0.22 % in frequency,
+  // 0.05 % and 0.16 % in amplitude at the centre).
+  std::string why;
+  if (!triangles_assemble(why)) GTEST_SKIP() << why;
+  const TipFrf a = tip_frf(mesh::read_nastran_file(kData + "plate_200x60x3_tria.bdf", UnitSystem::MmTonneSecond).model);
+  const TipFrf b = tip_frf(builtin_plate());
+  for (const auto& [lo, hi] : {std::pair{40.0, 90.0}, std::pair{330.0, 415.0}}) {
+    const auto pa = pdamp::study::exact_peak_metrics([&](double f) { return a.amplitude(f); }, lo, hi, {});
+    const auto pb = pdamp::study::exact_peak_metrics([&](double f) { return b.amplitude(f); }, lo, hi, {});
+    ASSERT_TRUE(pa.interior && pb.interior) << lo << "-" << hi << " Hz";
+    std::printf("triangles against quads, resonance in %g-%g Hz: frequency %+.3f %%, peak %+.3f %%\n", lo, hi,
+                100 * (pa.frequency / pb.frequency - 1), 100 * (pa.amplitude / pb.amplitude - 1));
+    EXPECT_NEAR(pa.frequency / pb.frequency, 1.0, 0.01);
+    EXPECT_NEAR(pa.amplitude / pb.amplitude, 1.0, 0.01);
+  }
 }
 
 }  // namespace

@@ -36,11 +36,11 @@ using namespace pdamp;
 using namespace pdamp::fem;
 
 constexpr int kModes = 10;
-// The blade's 30 x 8 mesh has four elements across each half chord: modes 1-8 agree within
-// 0.72 %, mode 9 (6.4 kHz, the fourth flapwise bending with chordwise curvature) parts by 1.10 %
-// with the warped-quad correction of MITC4 (a discretisation gap of the coarse mesh, as on the
-// 20 x 6 plate below); it is printed, not checked.
-constexpr int kBladeChecked = 8;
+// The blade's 60 x 16 mesh has eight elements across each half chord: all ten modes agree within
+// 0.27 % (torsion) and 0.22 % (bending). On the coarser 30 x 8 mesh mode 9 (the fourth flapwise
+// bending, with chordwise curvature) parted by 1.10 %: the two formulations' discretisation errors
+// differ most where a half wave spans few elements.
+constexpr int kBladeChecked = kModes;
 
 bool is_torsion(const ModalModel& m, int k) {
   double rx = 0, other = 0;
@@ -95,6 +95,12 @@ TEST(MeshCalculix, NastranBladeModesAgree) {
 TEST(MeshCalculix, NastranPlateModesAgree) {
   const std::string file = std::string(PDAMP_SOURCE_DIR) + "/tests/data/plate_200x60x3_quads.bdf";
   compare_with_ccx(mesh::read_nastran_file(file, mesh::UnitSystem::MmTonneSecond).model, "plate_bdf", 6);
+}
+
+// The same plate on 40 x 12 CQUAD4 (tests/data/plate_200x60x3_quads_40x12.bdf): all ten modes.
+TEST(MeshCalculix, NastranFinePlateModesAgree) {
+  const std::string file = std::string(PDAMP_SOURCE_DIR) + "/tests/data/plate_200x60x3_quads_40x12.bdf";
+  compare_with_ccx(mesh::read_nastran_file(file, mesh::UnitSystem::MmTonneSecond).model, "plate_bdf_40x12");
 }
 
 TEST(MeshCalculix, PlateModesAgree) {
