@@ -183,20 +183,7 @@ DamperStudyResult run_damper_study(const config::CaseConfig& c, const DamperStud
   const auto start = std::chrono::steady_clock::now();
   DamperStudy study(c, options);
   if (!options.quiet) std::fputs(describe_prepared(c, study.prepared()).c_str(), stderr);
-  std::uint64_t expected = 0;
-  for (std::size_t t = 0; t < study.tasks().size(); ++t) expected += study.task_steps(t);
-  Progress progress("pdamp run", expected, "steps");
-  progress.set_enabled(!options.quiet);
-  const std::vector<std::size_t> order = longest_first(study.tasks());
-  std::size_t next = 0;
-  TaskHooks hooks;
-  hooks.next_task = [&]() -> std::optional<std::size_t> {
-    if (next >= order.size()) return std::nullopt;
-    return order[next++];
-  };
-  hooks.progress = &progress;
-  study.run(study.jobs(), hooks);
-  progress.finish();
+  run_all_tasks(study, study.jobs(), options.quiet);
   return study.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 

@@ -304,20 +304,7 @@ FrfStudyResult FrfStudy::finish(double wall_seconds) {
 FrfStudyResult run_frf_study(const config::CaseConfig& c, const FrfStudyOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   FrfStudy study(c, options);
-  std::uint64_t expected = 0;
-  for (std::size_t t = 0; t < study.tasks().size(); ++t) expected += study.task_steps(t);
-  Progress progress("pdamp run", expected, "steps");
-  progress.set_enabled(!options.quiet);
-  const std::vector<std::size_t> order = longest_first(study.tasks());
-  std::size_t next = 0;
-  TaskHooks hooks;
-  hooks.next_task = [&]() -> std::optional<std::size_t> {
-    if (next >= order.size()) return std::nullopt;
-    return order[next++];
-  };
-  hooks.progress = &progress;
-  study.run(study.jobs(), hooks);
-  progress.finish();
+  run_all_tasks(study, study.jobs(), options.quiet);
   return study.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 

@@ -104,4 +104,21 @@ std::vector<std::size_t> shard_tasks(const std::vector<StudyTask>& tasks, std::s
   return mine;
 }
 
+void run_all_tasks(PointStudy& study, int jobs, bool quiet) {
+  std::uint64_t expected = 0;
+  for (std::size_t t = 0; t < study.tasks().size(); ++t) expected += study.task_steps(t);
+  Progress progress("pdamp run", expected, "steps");
+  progress.set_enabled(!quiet);
+  const std::vector<std::size_t> order = longest_first(study.tasks());
+  std::size_t next = 0;
+  TaskHooks hooks;
+  hooks.next_task = [&]() -> std::optional<std::size_t> {
+    if (next >= order.size()) return std::nullopt;
+    return order[next++];
+  };
+  hooks.progress = &progress;
+  study.run(jobs, hooks);
+  progress.finish();
+}
+
 }  // namespace pdamp::study

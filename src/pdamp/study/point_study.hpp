@@ -88,6 +88,10 @@ class PointStudy {
   std::vector<char> have_;
 };
 
+// Runs every task of `study` in this process, longest first, on its jobs() threads, with a
+// progress line (none when quiet). What run_frf_study and run_damper_study do.
+void run_all_tasks(PointStudy& study, int jobs, bool quiet);
+
 // Tasks in the order a scheduler hands them out: the largest cost first (ties by index), so the
 // longest points do not start last.
 std::vector<std::size_t> longest_first(const std::vector<StudyTask>& tasks);

@@ -28,6 +28,6 @@ if timeout 120 mpirun -n 3 --oversubscribe --mca btl self,vader,tcp "$pdamp" run
     -o "$work/serial_up" --set "sweep.max_cycles=12" 2> "$work/refused.err"; then
   echo "FAIL: an MPI run mixed two cases"; exit 1
 fi
-grep -q "holds the results of another configuration" "$work/refused.err" || { echo "FAIL:"; cat "$work/refused.err"; exit 1; }
+grep -q "holds another case.s results" "$work/refused.err" || { echo "FAIL:"; cat "$work/refused.err"; exit 1; }
 (( $(grep -c 'pdamp: error' "$work/refused.err") == 1 )) || { echo "FAIL: not one error line"; cat "$work/refused.err"; exit 1; }
 echo "PASS"
