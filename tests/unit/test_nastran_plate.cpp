@@ -136,7 +136,7 @@ TEST(NastranPlate, TrianglesGiveTheBuiltInPlatesModes) {
   if (!triangles_assemble(why)) GTEST_SKIP() << why;
   EXPECT_NEAR(total_mass(read.model), 7850.0 * 0.2 * 0.06 * 0.003, 1e-12);
   // Same nodes, a different (triangular) element: within 1 % of the quads on the first six modes
-  // (the acceptance bound for a 20 x 6 mesh of three-node shells).
+  // (the acceptance bound for a 20 x 6 mesh of three-node shells).
   const Eigen::VectorXd a = modes(read.model, 6), b = modes(builtin_plate(), 6);
   std::printf("triangles read from the BDF against the built-in (quad) plate, modes 1-6: max relative difference %.2e\n",
               max_relative(a, b));
