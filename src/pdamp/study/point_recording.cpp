@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace pdamp::study {
 
@@ -51,9 +52,8 @@ void PointRecorder::observe(const coupling::CoupledSystem& s, std::uint64_t step
     ledger0_ = s.structure_ledger();
     particle_dissipation0_ = particle_dissipation(s);
   }
-  last_step_ = step;
   if (request_.history && step % request_.history_every == 0) {
-    out_.history.push_back(sample(s));
+    history_.push_back(sample(s));
     history_steps_.push_back(step);
   }
   if (request_.vtk_every > 0 && step % request_.vtk_every == 0) {
@@ -65,35 +65,22 @@ void PointRecorder::observe(const coupling::CoupledSystem& s, std::uint64_t step
       f.cavities.push_back(s.cavity_pose(c));
     }
     f.displacement = s.structure().modes.shapes * s.q();
-    out_.frames.push_back(std::move(f));
+    frames_.push_back(std::move(f));
   }
-  trim();
-}
-
-void PointRecorder::trim() {
-  if (window_steps_ == 0 || last_step_ < window_steps_) return;
-  const std::uint64_t first = last_step_ - window_steps_;
-  // Drop what fell out of the window (amortised: only when a tenth of it is stale).
-  std::size_t h = 0;
-  while (h < history_steps_.size() && history_steps_[h] < first) ++h;
-  if (h > 0 && h * 10 >= history_steps_.size()) {
-    out_.history.erase(out_.history.begin(), out_.history.begin() + static_cast<std::ptrdiff_t>(h));
-    history_steps_.erase(history_steps_.begin(), history_steps_.begin() + static_cast<std::ptrdiff_t>(h));
+  // The rolling window: drop what fell out of the last window_steps_ steps.
+  if (window_steps_ > 0 && step >= window_steps_) {
+    const std::uint64_t first = step - window_steps_;
+    while (!history_steps_.empty() && history_steps_.front() < first) history_.pop_front(), history_steps_.pop_front();
+    while (!frames_.empty() && frames_.front().step < first) frames_.pop_front();
   }
-  std::size_t v = 0;
-  while (v < out_.frames.size() && out_.frames[v].step < first) ++v;
-  if (v > 0) out_.frames.erase(out_.frames.begin(), out_.frames.begin() + static_cast<std::ptrdiff_t>(v));
 }
 
 PointRecording PointRecorder::take() {
-  // Final trim without the amortisation slack.
-  if (window_steps_ > 0 && last_step_ >= window_steps_) {
-    const std::uint64_t first = last_step_ - window_steps_;
-    std::size_t h = 0;
-    while (h < history_steps_.size() && history_steps_[h] < first) ++h;
-    out_.history.erase(out_.history.begin(), out_.history.begin() + static_cast<std::ptrdiff_t>(h));
-    history_steps_.erase(history_steps_.begin(), history_steps_.begin() + static_cast<std::ptrdiff_t>(h));
-  }
+  out_.history.assign(std::make_move_iterator(history_.begin()), std::make_move_iterator(history_.end()));
+  out_.frames.assign(std::make_move_iterator(frames_.begin()), std::make_move_iterator(frames_.end()));
+  history_.clear();
+  history_steps_.clear();
+  frames_.clear();
   return std::move(out_);
 }
 

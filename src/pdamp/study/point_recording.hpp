@@ -13,6 +13,7 @@
 // dashpots). Over any interval W - dE_s - D_s - dE_p - D_d = 0 up to the step's error (the
 // balance of docs/theory/coupling.md §4).
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -72,16 +73,16 @@ class PointRecorder {
 
  private:
   HistorySample sample(const coupling::CoupledSystem& s) const;
-  void trim();
   RecordingRequest request_;
   double frequency_;
   std::uint64_t window_steps_;  // 0 = unlimited
-  std::uint64_t last_step_ = 0;
   bool started_ = false;
   coupling::StructureLedger ledger0_;
   double particle_dissipation0_ = 0.0;
-  PointRecording out_;
-  std::vector<std::uint64_t> history_steps_;
+  PointRecording out_;  // model, cavities, names; history and frames are moved in by take()
+  std::deque<HistorySample> history_;
+  std::deque<std::uint64_t> history_steps_;
+  std::deque<RecordedFrame> frames_;
 };
 
 }  // namespace pdamp::study
