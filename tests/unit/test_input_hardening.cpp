@@ -139,6 +139,13 @@ TEST(InputHardening, ErrorLinesAreEscapedAndBounded) {
   EXPECT_EQ(line.rfind("case.toml:3: key: ", 0), 0u) << line;
   EXPECT_TRUE(has(line, " ... ")) << line;
   EXPECT_TRUE(has(line, "\\n; allowed: [0, 1]")) << line;
+  // A deep checkout: the paths give way before the message does.
+  const std::string deep = "/" + std::string(150, 'd') + "/cases/bad/case.toml:3: structure.mesh.file: /" +
+                           std::string(150, 'm') + "/data/strip.msh: surface 1 has no thickness; allowed: > 0 m";
+  const std::string kept = one_line(deep);
+  EXPECT_EQ(kept, ".../bad/case.toml:3: structure.mesh.file: .../data/strip.msh: surface 1 has no thickness; "
+                  "allowed: > 0 m");
+  EXPECT_EQ(one_line("/a/b.toml: short"), "/a/b.toml: short");  // short lines keep their paths
   EXPECT_EQ(echo("a\tb\x7f"), "a\\tb\\x7f");
   EXPECT_EQ(echo("short"), "short");
 }

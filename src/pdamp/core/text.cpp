@@ -30,6 +30,34 @@ std::size_t utf8_cut(std::string_view s, std::size_t n) {
   while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xc0) == 0x80) --n;
   return n;
 }
+// Absolute paths (a '/' at the start of the text or after a space or '(') cut to their last two
+// components: "/home/u/cases/plate/case.toml:3:" becomes ".../plate/case.toml:3:". A path
+// ends at ':', ' ', ',', ')' or ';'. Used only when a line is too long.
+std::string shorten_paths(std::string_view e) {
+  std::string out;
+  out.reserve(e.size());
+  std::size_t i = 0;
+  while (i < e.size()) {
+    const bool starts = e[i] == '/' && (i == 0 || e[i - 1] == ' ' || e[i - 1] == '(');
+    if (!starts) {
+      out += e[i++];
+      continue;
+    }
+    std::size_t end = i;
+    while (end < e.size() && std::string_view(": ,);").find(e[end]) == std::string_view::npos) ++end;
+    const std::string_view path = e.substr(i, end - i);
+    const std::size_t last = path.rfind('/');
+    const std::size_t before = last == 0 ? std::string_view::npos : path.rfind('/', last - 1);
+    if (before != std::string_view::npos && before > 0) {
+      out += "...";
+      out += path.substr(before);
+    } else {
+      out += path;
+    }
+    i = end;
+  }
+  return out;
+}
 }  // namespace
 
 std::string echo(std::string_view text, std::size_t max) {
@@ -42,6 +70,8 @@ std::string echo(std::string_view text, std::size_t max) {
 
 std::string one_line(std::string_view message, std::size_t max) {
   std::string e = escape(message);
+  if (e.size() <= max) return e;
+  e = shorten_paths(e);
   if (e.size() <= max) return e;
   constexpr std::string_view gap = " ... ";
   const std::size_t room = max > gap.size() ? max - gap.size() : 0;

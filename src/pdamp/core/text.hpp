@@ -12,8 +12,9 @@ namespace pdamp {
 // themselves; cut to at most `max` bytes of the escaped form, ending in "..." when cut.
 std::string echo(std::string_view text, std::size_t max = 80);
 
-// A whole error message as one line of at most `max` bytes: escaped as echo(), and when longer,
-// its beginning (file, line, key) and its end (the allowed range) kept around " ... ".
+// A whole error message as one line of at most `max` bytes: escaped as echo(); when longer, its
+// absolute paths first cut to their last two components (".../bad/case.toml"), and when still
+// longer, its beginning (file, line, key) and its end (the allowed range) kept around " ... ".
 std::string one_line(std::string_view message, std::size_t max = 300);
 
 }  // namespace pdamp

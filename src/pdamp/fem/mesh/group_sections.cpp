@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <set>
 
 #include "pdamp/core/error.hpp"
@@ -32,7 +33,8 @@ int pick(const GmshEntity& entity, const std::vector<GroupProperties>& groups, H
 ImportedMesh apply_group_properties(GmshMesh in, const std::vector<GroupProperties>& groups) {
   ImportedMesh out = std::move(in.mesh);
   Model& m = out.model;
-  const std::string& file = out.report.file;
+  // The case file and key come before this in the error line; the mesh's own name is enough here.
+  const std::string file = std::filesystem::path(out.report.file).filename().string();
 
   std::set<std::string> known;
   for (const auto& e : in.shell_entities) known.insert(e.groups.begin(), e.groups.end());
@@ -62,8 +64,8 @@ ImportedMesh apply_group_properties(GmshMesh in, const std::vector<GroupProperti
     const GmshEntity& e = in.shell_entities[s];
     const int g = pick(e, groups, [](const GroupProperties& p) { return p.thickness.has_value(); }, "thickness");
     if (g < 0)
-      throw InputError(fmt::format("{}: {} has shell elements but no thickness: add a [[structure.mesh.group]] with "
-                                   "the name of one of its physical groups, a thickness and a material",
+      throw InputError(fmt::format("{}: {} has shell elements but no thickness: give one of its groups a "
+                                   "[[structure.mesh.group]] with thickness and material",
                                    file, e.describe()));
     used[static_cast<std::size_t>(g)] = true;
     m.shell_sections[s] = ShellSection{*groups[static_cast<std::size_t>(g)].thickness, material(g)};
