@@ -1,9 +1,15 @@
 // The MPI side of `pdamp run`: rank 0 schedules and writes, the other ranks compute.
 //   worker thread -> rank 0   kRequest   (thread number)          "give me a task"
-//   rank 0 -> worker thread   kTask+thr  (task index, -1: none)   the answer, on the thread's tag
+//   rank 0 -> worker thread   kTask+thr  (task index, -1: none,   the answer, on the thread's tag;
+//                                         -2: ask again later;    a task comes with the results
+//                                         then point, size, bytes  of the tasks it comes after, so
+//                                         for each point of the    that the worker plans from them
+//                                         tasks it comes after)    exactly what rank 0 would
 //   worker -> rank 0          kResult    (point index, payload)   a finished point
 //   worker -> rank 0          kFailure   (message)                a point failed (the run stops)
 //   worker -> rank 0          kBye       ()                       all its threads have stopped
+// A task is handed out only once the tasks it comes after are finished (study::TaskQueue); a
+// thread asking while every remaining task waits for one in progress is told to ask again.
 // Tasks are handed out longest first (check's estimate), one at a time, so a rank that finishes
 // early takes the next one (dynamic scheduling); a continuation branch is one task, kept on one
 // rank. Worker threads share the rank's MPI connection one at a time (MPI_THREAD_SERIALIZED).
@@ -14,7 +20,10 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
+#include <string>
+#include <vector>
 #include <thread>
 
 #include "mpi_session.hpp"
@@ -61,7 +70,8 @@ MpiSession::~MpiSession() {
 
 void mpi_coordinate(study::PointStudy& s, const std::vector<std::size_t>& todo, const PointSink& on_point,
                     const std::atomic<int>& stop, int ranks, bool quiet) {
-  std::size_t next = 0, points = 0, received = 0;
+  study::TaskQueue queue(s, todo);
+  std::size_t points = 0, received = 0;
   for (std::size_t t : todo) points += s.tasks()[t].points.size();
   Progress progress("pdamp run", points, "points");
   progress.set_enabled(!quiet);
@@ -84,8 +94,23 @@ void mpi_coordinate(study::PointStudy& s, const std::vector<std::size_t>& todo, 
       std::int32_t thread = 0;
       std::memcpy(&thread, buffer.data(), sizeof thread);
       std::int64_t task = -1;
-      if (failure.empty() && stop.load() == 0 && next < todo.size()) task = static_cast<std::int64_t>(todo[next++]);
-      MPI_Send(&task, sizeof task, MPI_BYTE, st.MPI_SOURCE, kTask + thread, MPI_COMM_WORLD);
+      std::string answer;
+      if (failure.empty() && stop.load() == 0) {
+        if (const auto t = queue.next()) {
+          task = static_cast<std::int64_t>(*t);
+          for (std::size_t a : s.tasks()[*t].after)
+            for (std::size_t p : s.tasks()[a].points) {
+              const std::string& payload = s.payload(p);
+              const std::uint64_t head[2] = {static_cast<std::uint64_t>(p), static_cast<std::uint64_t>(payload.size())};
+              answer.append(reinterpret_cast<const char*>(head), sizeof head);
+              answer += payload;
+            }
+        } else if (queue.waiting()) {
+          task = -2;
+        }
+      }
+      answer.insert(0, reinterpret_cast<const char*>(&task), sizeof task);
+      MPI_Send(answer.data(), static_cast<int>(answer.size()), MPI_BYTE, st.MPI_SOURCE, kTask + thread, MPI_COMM_WORLD);
     } else if (st.MPI_TAG == kResult) {
       std::uint64_t point = 0;
       std::memcpy(&point, buffer.data(), sizeof point);
@@ -116,19 +141,44 @@ void mpi_work(study::PointStudy* s, int jobs, const std::atomic<int>& stop) {
   std::int32_t thread_counter = 0;
   std::mutex counter_mutex;
   thread_local std::int32_t thread_id = -1;
+  thread_local bool ask_again = false;
   study::TaskHooks hooks;
   hooks.next_task = [&]() -> std::optional<std::size_t> {
     if (thread_id < 0) {
       std::lock_guard lock(counter_mutex);
       thread_id = thread_counter++;
     }
-    std::lock_guard lock(mpi);
+    std::vector<char> answer;
+    {
+      std::lock_guard lock(mpi);
+      MPI_Send(&thread_id, sizeof thread_id, MPI_BYTE, 0, kRequest, MPI_COMM_WORLD);
+      MPI_Status st;
+      MPI_Probe(0, kTask + thread_id, MPI_COMM_WORLD, &st);
+      int count = 0;
+      MPI_Get_count(&st, MPI_BYTE, &count);
+      answer.resize(static_cast<std::size_t>(std::max(count, 1)));
+      MPI_Recv(answer.data(), count, MPI_BYTE, 0, kTask + thread_id, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      answer.resize(static_cast<std::size_t>(count));
+    }
     std::int64_t task = -1;
-    MPI_Send(&thread_id, sizeof thread_id, MPI_BYTE, 0, kRequest, MPI_COMM_WORLD);
-    MPI_Recv(&task, sizeof task, MPI_BYTE, 0, kTask + thread_id, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (answer.size() < sizeof task) throw Error("MPI: a task message shorter than its layout");
+    std::memcpy(&task, answer.data(), sizeof task);
+    ask_again = task == -2;
     if (task < 0) return std::nullopt;
+    // The results the task is planned from (this thread holds the study's lock here).
+    for (std::size_t at = sizeof task; at < answer.size();) {
+      std::uint64_t head[2] = {0, 0};
+      if (at + sizeof head > answer.size()) throw Error("MPI: a truncated task message");
+      std::memcpy(head, answer.data() + at, sizeof head);
+      at += sizeof head;
+      if (at + head[1] > answer.size()) throw Error("MPI: a truncated task message");
+      const auto point = static_cast<std::size_t>(head[0]);
+      if (!s->has(point)) s->accept(point, std::string_view(answer.data() + at, static_cast<std::size_t>(head[1])));
+      at += static_cast<std::size_t>(head[1]);
+    }
     return static_cast<std::size_t>(task);
   };
+  hooks.waiting = [&] { return ask_again; };
   hooks.on_point = [&](std::size_t point, const std::string& payload) {
     std::string message(sizeof(std::uint64_t), '\0');
     const auto p = static_cast<std::uint64_t>(point);

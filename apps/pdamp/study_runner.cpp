@@ -193,12 +193,10 @@ int run_in_folder(const config::CaseConfig& c, StudyDriver& driver, const RunOpt
     } else {
       Progress progress("pdamp run", todo_steps, "steps");
       progress.set_enabled(!o.quiet);
-      std::size_t next = 0;
+      study::TaskQueue queue(s, todo);
       study::TaskHooks hooks;
-      hooks.next_task = [&]() -> std::optional<std::size_t> {
-        if (next >= todo.size()) return std::nullopt;
-        return todo[next++];
-      };
+      hooks.next_task = [&] { return queue.next(); };
+      hooks.waiting = [&] { return queue.waiting(); };
       hooks.on_point = on_point;
       hooks.stop = &stop;
       hooks.progress = &progress;

@@ -274,6 +274,12 @@ struct SweepConfig {
   double block_cycles = 10;  // cycles per measuring block (even)
   double max_cycles = 400;   // give up (and flag the point) after this many
   double tolerance = 0.01;   // relative change of the first-harmonic amplitude between blocks
+  // Adaptive refinement (study/sweep_refinement.hpp): after the requested frequencies, up to
+  // refine_points more per run around the peak and the half-power points, in rounds of 4, until
+  // the peak's frequency and amplitude are resolved to refine_tolerance (relative).
+  bool refine = true;
+  double refine_tolerance = 0.002;
+  int refine_points = 24;    // a multiple of the round size (rounded up when read)
   std::string origin;
 };
 

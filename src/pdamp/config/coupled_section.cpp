@@ -57,6 +57,22 @@ constexpr KeySpec kCoupledKeys[] = {
      .doc = "Steady when successive blocks change by at most this (relative): finite-element structure, the "
             "first-harmonic displacement at the first response point; prescribed structure, both the dissipated "
             "power and the first-harmonic wall force."},
+    {.path = "sweep.refine", .type = ValueType::Boolean, .default_toml = "true",
+     .doc = "Adaptive refinement of an independent sweep: after the requested frequencies, each run adds points "
+            "(midpoints of its sampled intervals) beside its peak and in the intervals holding its half-power "
+            "points, in rounds of 4, until the peak's frequency and amplitude are resolved to `refine_tolerance` "
+            "or `refine_points` are spent. Refined points are listed in frequency order (refined = 1). A "
+            "continuation sweep (mode up/down) is not refined."},
+    {.path = "sweep.refine_tolerance", .type = ValueType::Real, .unit = "1", .default_toml = "0.002", .min = 0.0,
+     .max = 0.5, .min_exclusive = true,
+     .doc = "Resolved when the samples either side of the highest lie within this fraction of the resonance "
+            "frequency of it, the interpolated peak amplitude exceeds the highest sample by at most this "
+            "fraction, and the intervals holding the half-power points are at most twice this fraction of the "
+            "resonance frequency wide."},
+    {.path = "sweep.refine_points", .type = ValueType::Integer, .unit = "1", .default_toml = "24", .min = 0,
+     .max = 4000,
+     .doc = "Most points refinement adds per run (rounded up to a multiple of 4, the points of one round); "
+            "those not needed once resolved are recorded as skipped and cost nothing."},
     {.path = "response", .type = ValueType::TableArray, .default_toml = "-",
      .doc = "Response points (at least one for a finite-element structure); the first one defines the peak."},
     {.path = "response.name", .type = ValueType::String, .default_toml = "-", .doc = "Name in the tables (default: r<i>)."},
@@ -129,7 +145,8 @@ void read_coupled(const Section& root, CaseConfig& c) {
                      "prescribed structure sweeps structure.motion");
     // [sweep] gives a prescribed structure its steady-state rule only; its points are structure.motion.
     const Section w = root.table("sweep");
-    for (const char* k : {"frequencies", "start", "stop", "count", "spacing", "mode"})
+    for (const char* k : {"frequencies", "start", "stop", "count", "spacing", "mode", "refine", "refine_tolerance",
+                          "refine_points"})
       if (w.has(k))
         w.fail(k, "belongs to a finite-element structure; a prescribed structure sweeps structure.motion (its "
                   "[sweep] holds only min_cycles, block_cycles, max_cycles and tolerance)");
@@ -184,6 +201,9 @@ void read_coupled(const Section& root, CaseConfig& c) {
   if (sw.mode == SweepConfig::Mode::Up) std::sort(sw.frequencies.begin(), sw.frequencies.end());
   if (sw.mode == SweepConfig::Mode::Down) std::sort(sw.frequencies.rbegin(), sw.frequencies.rend());
   read_steady_rule(w, sw);
+  sw.refine = w.boolean("refine");
+  sw.refine_tolerance = w.real("refine_tolerance");
+  sw.refine_points = static_cast<int>(4 * ((w.integer("refine_points") + 3) / 4));
 
   const auto responses = root.table_array("response");
   if (responses.empty()) root.fail("response", "a finite-element structure needs at least one [[response]] point");

@@ -48,21 +48,36 @@ struct CaseFigure {
   const char* column;
   SampleStatistic CaseSummary::*summary;
   double (*run)(const CaseResult&);
+  // Its 95 % interval, when it has one: for `name_UNIT` the columns `name_low_UNIT` and
+  // `name_high_UNIT` (dimensionless `name`: `name_low`, `name_high`), right after it.
+  const char* low = nullptr;
+  const char* high = nullptr;
+  Interval CaseResult::*run_interval = nullptr;
+  Interval CaseSummary::*case_interval = nullptr;
 };
 constexpr CaseFigure kCaseFigures[] = {
     {"particles_1", &CaseSummary::particles, [](const CaseResult& r) { return static_cast<double>(r.particles); }},
     {"particle_mass_kg", &CaseSummary::particle_mass, [](const CaseResult& r) { return r.particle_mass; }},
     {"dt_s", &CaseSummary::dt, [](const CaseResult& r) { return r.time_step.dt; }},
-    {"resonance_frequency_Hz", &CaseSummary::resonance_frequency, [](const CaseResult& r) { return r.peak.frequency; }},
-    {"peak_displacement_m", &CaseSummary::peak_displacement, [](const CaseResult& r) { return r.peak.amplitude; }},
+    {"resonance_frequency_Hz", &CaseSummary::resonance_frequency, [](const CaseResult& r) { return r.peak.frequency; },
+     "resonance_frequency_low_Hz", "resonance_frequency_high_Hz", &CaseResult::frequency_interval,
+     &CaseSummary::frequency_interval},
+    {"peak_displacement_m", &CaseSummary::peak_displacement, [](const CaseResult& r) { return r.peak.amplitude; },
+     "peak_displacement_low_m", "peak_displacement_high_m", &CaseResult::peak_interval, &CaseSummary::peak_interval},
     {"empty_peak_displacement_m", &CaseSummary::reference_peak, [](const CaseResult& r) { return r.reference_peak; }},
     {"exact_empty_peak_displacement_m", &CaseSummary::exact_reference_peak,
      [](const CaseResult& r) { return r.exact_reference_peak; }},
-    {"peak_reduction_dB", &CaseSummary::reduction_db, [](const CaseResult& r) { return r.reduction_db; }},
+    {"peak_reduction_dB", &CaseSummary::reduction_db, [](const CaseResult& r) { return r.reduction_db; },
+     "peak_reduction_low_dB", "peak_reduction_high_dB", &CaseResult::reduction_db_interval,
+     &CaseSummary::reduction_db_interval},
     {"peak_reduction_vs_exact_empty_dB", &CaseSummary::reduction_exact_db,
-     [](const CaseResult& r) { return r.reduction_exact_db; }},
+     [](const CaseResult& r) { return r.reduction_exact_db; }, "peak_reduction_vs_exact_empty_low_dB",
+     "peak_reduction_vs_exact_empty_high_dB", &CaseResult::reduction_exact_db_interval,
+     &CaseSummary::reduction_exact_db_interval},
     {"peak_reduction_percent", &CaseSummary::reduction_percent, [](const CaseResult& r) { return r.reduction_percent; }},
-    {"equivalent_damping_ratio_1", &CaseSummary::damping_ratio, [](const CaseResult& r) { return r.peak.damping_ratio; }},
+    {"equivalent_damping_ratio_1", &CaseSummary::damping_ratio, [](const CaseResult& r) { return r.peak.damping_ratio; },
+     "equivalent_damping_ratio_low", "equivalent_damping_ratio_high", &CaseResult::damping_ratio_interval,
+     &CaseSummary::damping_ratio_interval},
     {"dissipated_power_at_resonance_W", &CaseSummary::power_at_resonance, power_at_resonance},
 };
 
@@ -82,11 +97,13 @@ std::string frf_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
     cols.push_back(s);
   cols.push_back(fmt::format("frf_displacement_m_{}", load_unit(base)));
   cols.push_back(fmt::format("frf_acceleration_m_per_s2_{}", load_unit(base)));
-  for (const char* s : {"settled", "linear", "cycles_1", "dt_s", "blocks", "displacement_spread_m", "settle_change"})
+  for (const char* s : {"settled", "linear", "cycles_1", "dt_s", "blocks", "displacement_spread_m", "settle_change",
+                        "displacement_standard_error_m", "refined"})
     cols.push_back(s);
   Table t(cols);
   for (const auto& cr : r.cases)
-    for (const auto& p : cr.points)
+    for (std::size_t i = 0; i < cr.points.size(); ++i) {
+      const FrequencyPointResult& p = cr.points[i];
       for (std::size_t q = 0; q < p.responses.size(); ++q) {
         const auto& m = p.responses[q];
         std::vector<std::string> row = run_cells(cr);
@@ -104,20 +121,41 @@ std::string frf_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
         row.push_back(fmt::format("{}", p.blocks));
         row.push_back(Table::number(q < p.displacement_spread.size() ? p.displacement_spread[q] : 0.0));
         row.push_back(Table::number(p.settle_change));
+        // The standard error of the block means (study/frf_intervals.hpp).
+        row.push_back(Table::number(point_standard_error(
+            q < p.displacement_spread.size() ? p.displacement_spread[q] : 0.0, p.blocks, p.linear)));
+        row.push_back(i < cr.refined.size() && cr.refined[i] ? "1" : "0");
         t.add_row(std::move(row));
       }
+    }
   return t.csv();
 }
 
 std::string runs_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
   std::vector<std::string> cols = run_columns(r, c.excitation.kind == config::ExcitationConfig::Kind::Base);
-  for (const auto& f : kCaseFigures) cols.emplace_back(f.column);
+  for (const auto& f : kCaseFigures) {
+    cols.emplace_back(f.column);
+    if (f.low != nullptr) {
+      cols.emplace_back(f.low);
+      cols.emplace_back(f.high);
+    }
+  }
   cols.emplace_back("all_settled");
+  cols.emplace_back("refined_points");
+  cols.emplace_back("peak_resolved");
   Table t(cols);
   for (const auto& cr : r.cases) {
     std::vector<std::string> row = run_cells(cr);
-    for (const auto& f : kCaseFigures) row.push_back(Table::number(f.run(cr)));
+    for (const auto& f : kCaseFigures) {
+      row.push_back(Table::number(f.run(cr)));
+      if (f.low != nullptr) {
+        row.push_back(Table::number((cr.*f.run_interval).low));
+        row.push_back(Table::number((cr.*f.run_interval).high));
+      }
+    }
     row.emplace_back(cr.all_settled ? "1" : "0");
+    row.push_back(fmt::format("{}", cr.refined_points));
+    row.emplace_back(cr.peak_resolved ? "1" : "0");
     t.add_row(std::move(row));
   }
   return t.csv();
@@ -129,8 +167,13 @@ std::string cases_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
   for (const auto& f : kCaseFigures) {
     cols.emplace_back(f.column);
     cols.push_back(std::string(f.column) + "_sd");
+    if (f.low != nullptr) {
+      cols.emplace_back(f.low);
+      cols.emplace_back(f.high);
+    }
   }
   cols.emplace_back("all_settled");
+  cols.emplace_back("peak_resolved");
   Table t(cols);
   for (const auto& cs : r.summaries) {
     std::vector<std::string> row = parameter_cells(cs.info);
@@ -138,8 +181,13 @@ std::string cases_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
     for (const auto& f : kCaseFigures) {
       row.push_back(Table::number((cs.*f.summary).mean));
       row.push_back(Table::number((cs.*f.summary).sd));
+      if (f.low != nullptr) {
+        row.push_back(Table::number((cs.*f.case_interval).low));
+        row.push_back(Table::number((cs.*f.case_interval).high));
+      }
     }
     row.emplace_back(cs.all_settled ? "1" : "0");
+    row.emplace_back(cs.peak_resolved ? "1" : "0");
     t.add_row(std::move(row));
   }
   return t.csv();
@@ -226,6 +274,23 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
     j.value("equivalent_damping_ratio", cr.peak.damping_ratio);
     j.value("half_power_resolved", cr.peak.resolved);
     j.value("all_points_settled", cr.all_settled);
+    j.value("refined_points", cr.refined_points);
+    j.value("peak_resolved", cr.peak_resolved);
+    // 95 % intervals (null: none).
+    const std::pair<const char*, const Interval*> intervals[] = {
+        {"resonance_frequency_hz", &cr.frequency_interval},
+        {"peak_displacement_m", &cr.peak_interval},
+        {"peak_reduction_db", &cr.reduction_db_interval},
+        {"peak_reduction_vs_exact_empty_db", &cr.reduction_exact_db_interval},
+        {"equivalent_damping_ratio", &cr.damping_ratio_interval}};
+    j.begin_object("intervals_95");
+    for (const auto& [name, iv] : intervals) {
+      j.begin_array(name);
+      j.value("", iv->low);
+      j.value("", iv->high);
+      j.end_array();
+    }
+    j.end_object();
     if (!cr.points.empty()) {
       const PointEnergy& e = cr.points[cr.resonance_point].energy;
       const double inv = e.block_time > 0 ? 1.0 / e.block_time : 0.0;
@@ -281,6 +346,21 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
       j.value(fmt::format("{}_sd", name), st->sd);
     }
     j.value("all_points_settled", cs.all_settled);
+    j.value("peak_resolved", cs.peak_resolved);
+    const std::pair<const char*, const Interval*> intervals[] = {
+        {"resonance_frequency_hz", &cs.frequency_interval},
+        {"peak_displacement_m", &cs.peak_interval},
+        {"peak_reduction_db", &cs.reduction_db_interval},
+        {"peak_reduction_vs_exact_empty_db", &cs.reduction_exact_db_interval},
+        {"equivalent_damping_ratio", &cs.damping_ratio_interval}};
+    j.begin_object("intervals_95");  // of the means over the fills (null: none)
+    for (const auto& [name, iv] : intervals) {
+      j.begin_array(name);
+      j.value("", iv->low);
+      j.value("", iv->high);
+      j.end_array();
+    }
+    j.end_object();
     j.begin_array("runs");
     for (std::size_t k = q * cs.seeds; k < (q + 1) * cs.seeds && k < r.cases.size(); ++k) write_run(r.cases[k]);
     j.end_array();

@@ -15,6 +15,7 @@
 #include "pdamp/dem/bed_setup.hpp"
 #include "pdamp/dem/cavity_overlap.hpp"
 #include "pdamp/study/point_codec.hpp"
+#include "pdamp/study/sweep_refinement.hpp"
 
 namespace pdamp::study {
 
@@ -30,6 +31,7 @@ struct FrfStudy::Run {
   std::once_flag filled;
   std::vector<dem::ParticleBed> beds;  // settled
   std::vector<dem::FillReport> fills;
+  std::vector<char> skipped;  // per point of the run: a refinement slot recorded as not needed
 };
 
 namespace {
@@ -40,27 +42,46 @@ double cavity_scale_of(const StudyCase& sc) {
   return 1.0;
 }
 
-void finish_case(CaseResult& cr, const FrfStudyResult& r) {
-  std::vector<double> f, a;
+// The payload of a refinement slot that was not needed (no point result has this length).
+const std::string kSkippedSlot = "refinement slot not needed";
+
+void finish_case(CaseResult& cr, const FrfStudyResult& r, double tolerance) {
+  std::vector<double> f, a, u;
+  std::vector<int> blocks;
   std::vector<std::size_t> order(cr.points.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(),
             [&](std::size_t x, std::size_t y) { return cr.points[x].frequency < cr.points[y].frequency; });
   for (std::size_t i : order) {
-    f.push_back(cr.points[i].frequency);
-    a.push_back(cr.points[i].responses.at(0).displacement.amplitude);
-    cr.all_settled = cr.all_settled && cr.points[i].settled;
+    const FrequencyPointResult& p = cr.points[i];
+    f.push_back(p.frequency);
+    a.push_back(p.responses.at(0).displacement.amplitude);
+    u.push_back(point_standard_error(p.displacement_spread.empty() ? 0.0 : p.displacement_spread[0], p.blocks,
+                                     p.linear));
+    blocks.push_back(p.blocks);
+    cr.all_settled = cr.all_settled && p.settled;
   }
   cr.peak = peak_metrics(f, a);
+  cr.peak_resolved = refinement_resolved(f, a, tolerance);
+  const PeakIntervals pi = peak_intervals(f, a, u, blocks, cr.peak);
+  cr.frequency_interval = pi.frequency;
+  cr.peak_interval = pi.amplitude;
+  cr.damping_ratio_interval = pi.damping_ratio;
   // The empty structure sampled at the same frequencies and refined the same way, so that a
   // linear case compares at exactly 0 dB and sweep resolution does not pass for damping.
   std::vector<double> ref;
   for (double fi : f) ref.push_back(std::abs(coupling::linear_response(*r.reference_structure, fi).at(0)));
-  cr.reference_peak = peak_metrics(f, ref).amplitude * cr.info.amplitude;
+  const PeakMetrics ref_peak = peak_metrics(f, ref);
+  cr.reference_peak = ref_peak.amplitude * cr.info.amplitude;
+  const double ref_resolution =
+      std::abs(ref_peak.amplitude - inverse_square_peak_metrics(f, ref).amplitude) * cr.info.amplitude;
   cr.reduction_db = reduction_db(cr.peak.amplitude, cr.reference_peak);
   cr.reduction_percent = reduction_percent(cr.peak.amplitude, cr.reference_peak);
   cr.exact_reference_peak = r.baseline_peak.amplitude * cr.info.amplitude;
   cr.reduction_exact_db = reduction_db(cr.peak.amplitude, cr.exact_reference_peak);
+  cr.reduction_db_interval = reduction_interval_sampled(cr.peak.amplitude, pi.amplitude, cr.reference_peak,
+                                                        ref_resolution);
+  cr.reduction_exact_db_interval = reduction_interval_exact(pi.amplitude, cr.exact_reference_peak);
   double best = 1e300;
   for (std::size_t i = 0; i < cr.points.size(); ++i) {
     const double d = std::abs(cr.points[i].frequency - cr.peak.frequency);
@@ -83,6 +104,9 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) 
   nf_ = c.sweep.frequencies.size();
   continuation_ = c.sweep.mode != config::SweepConfig::Mode::Independent;
   rule_ = steady_state_rule(c.sweep);
+  const std::size_t slots =
+      c.sweep.refine && !continuation_ ? static_cast<std::size_t>(std::max(0, c.sweep.refine_points)) : 0;
+  ppr_ = nf_ + slots;
 
   // The structure (one per cavity scale: the cavities' placement depends on their size).
   for (const auto& sc : study_cases)
@@ -107,6 +131,9 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) 
   const coupling::CoupledStructure& base = *structures_.begin()->second;
   r_.reference_structure = &base;
   r_.notes = base.notes;
+  if (c.sweep.refine && continuation_)
+    r_.notes.push_back("sweep.refine: a continuation sweep (mode up/down) is not refined: its points are the "
+                       "requested frequencies");
   for (int k = 0; k < base.num_modes(); ++k) r_.frequencies_hz.push_back(base.modes.omega[k] / (2 * M_PI));
 
   // The empty structure's linear response over the sweep range (per unit excitation).
@@ -161,10 +188,12 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) 
     cr.fill_seed = runs_[k]->seed;
     cr.seed_index = k % seeds.size();
     cr.time_step = runs_[k]->time_step;
-    cr.points.assign(nf_, {});
+    cr.points.assign(ppr_, {});
+    runs_[k]->skipped.assign(ppr_, 0);
   }
 
-  // The tasks: one per (run, frequency), or one per run for a continuation sweep.
+  // The tasks: one per (run, frequency), or one per run for a continuation sweep; then one per
+  // refinement slot, each after its run's requested points and earlier rounds.
   std::vector<StudyTask> tasks;
   for (std::size_t k = 0; k < runs_.size(); ++k) {
     auto cost = [&](std::size_t i) {
@@ -172,32 +201,86 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) 
       return static_cast<double>(expected_point_steps(c.sweep.frequencies[i], runs_[k]->time_step.dt, rule_)) *
              static_cast<double>(runs_[k]->particles);
     };
+    const std::size_t first = tasks.size();
+    double mean_cost = 0.0;
     if (continuation_) {
       StudyTask t;
       for (std::size_t i = 0; i < nf_; ++i) {
-        t.points.push_back(k * nf_ + i);
+        t.points.push_back(k * ppr_ + i);
         t.cost += cost(i);
       }
       tasks.push_back(std::move(t));
     } else {
-      for (std::size_t i = 0; i < nf_; ++i) tasks.push_back({{k * nf_ + i}, cost(i)});
+      for (std::size_t i = 0; i < nf_; ++i) {
+        tasks.push_back({{k * ppr_ + i}, cost(i), {}});
+        mean_cost += cost(i) / static_cast<double>(nf_);
+      }
+    }
+    // A slot's frequency is not known yet: it is scheduled at the mean cost of the run's points.
+    std::vector<std::size_t> before;
+    for (std::size_t t = first; t < tasks.size(); ++t) before.push_back(t);
+    for (std::size_t j = 0; j < slots; j += kRefineRoundPoints) {
+      const std::size_t round_first = tasks.size();
+      for (std::size_t s = j; s < std::min(slots, j + kRefineRoundPoints); ++s)
+        tasks.push_back({{k * ppr_ + nf_ + s}, mean_cost, before});
+      for (std::size_t t = round_first; t < tasks.size(); ++t) before.push_back(t);
     }
   }
-  set_tasks(std::move(tasks), runs_.size() * nf_);
+  set_tasks(std::move(tasks), runs_.size() * ppr_);
+}
+
+FrfStudy::SlotPlan FrfStudy::slot_plan(std::size_t k, std::size_t index) const {
+  SlotPlan plan;
+  const std::size_t round_start = nf_ + (index - nf_) / kRefineRoundPoints * kRefineRoundPoints;
+  std::vector<double> f, a;
+  for (std::size_t i = 0; i < round_start; ++i) {
+    const std::size_t p = k * ppr_ + i;
+    if (!has(p)) return plan;
+    if (runs_[k]->skipped[i]) continue;
+    const FrequencyPointResult& r = r_.cases[k].points[i];
+    f.push_back(r.frequency);
+    a.push_back(r.responses.at(0).displacement.amplitude);
+  }
+  plan.known = true;
+  plan.frequency = plan_refinement_round(f, a, c_.sweep.refine_tolerance)[(index - nf_) % kRefineRoundPoints];
+  return plan;
 }
 
 FrfStudy::~FrfStudy() = default;
 
 std::string FrfStudy::point_label(std::size_t point) const {
-  const Run& run = *runs_.at(point / nf_);
-  return fmt::format("case {} fill seed {} at {:g} Hz", run.info.index, run.seed, c_.sweep.frequencies[point % nf_]);
+  const Run& run = *runs_.at(point / ppr_);
+  const std::size_t i = point % ppr_;
+  if (i < nf_) return fmt::format("case {} fill seed {} at {:g} Hz", run.info.index, run.seed, c_.sweep.frequencies[i]);
+  const SlotPlan plan = slot_plan(point / ppr_, i);
+  return fmt::format("case {} fill seed {} refinement slot {}{}", run.info.index, run.seed, i - nf_,
+                     !plan.known       ? ""
+                     : plan.frequency ? fmt::format(" at {:g} Hz", *plan.frequency)
+                                      : std::string(" (not needed)"));
+}
+
+std::string FrfStudy::run_identity(const Run& run) const {
+  std::string s = fmt::format("case {} seed {} amplitude {:016x}", run.info.index, run.seed,
+                              std::bit_cast<std::uint64_t>(run.info.amplitude));
+  return s;
 }
 
 std::string FrfStudy::point_identity(std::size_t point) const {
-  const Run& run = *runs_.at(point / nf_);
-  std::string s = fmt::format("case {} seed {} amplitude {:016x} frequency {:016x} dt {:016x} particles {}",
-                              run.info.index, run.seed, std::bit_cast<std::uint64_t>(run.info.amplitude),
-                              std::bit_cast<std::uint64_t>(c_.sweep.frequencies[point % nf_]),
+  const Run& run = *runs_.at(point / ppr_);
+  const std::size_t i = point % ppr_;
+  // A refinement slot is what its plan makes it: its frequency, or not needed; before its run's
+  // earlier rounds are in, it matches no record.
+  std::string frequency;
+  if (i < nf_) {
+    frequency = fmt::format("{:016x}", std::bit_cast<std::uint64_t>(c_.sweep.frequencies[i]));
+  } else {
+    const SlotPlan plan = slot_plan(point / ppr_, i);
+    frequency = fmt::format("refine slot {} {}", i - nf_,
+                            !plan.known      ? std::string("pending")
+                            : plan.frequency ? fmt::format("{:016x}", std::bit_cast<std::uint64_t>(*plan.frequency))
+                                             : std::string("not needed"));
+  }
+  std::string s = fmt::format("{} frequency {} dt {:016x} particles {}", run_identity(run), frequency,
                               std::bit_cast<std::uint64_t>(run.time_step.dt), run.particles);
   for (const auto& [name, v] : run.info.values) s += fmt::format(" {} {:016x}", name, std::bit_cast<std::uint64_t>(v));
   return s;
@@ -206,8 +289,9 @@ std::string FrfStudy::point_identity(std::size_t point) const {
 std::uint64_t FrfStudy::task_steps(std::size_t task) const {
   std::uint64_t n = 0;
   for (std::size_t p : tasks().at(task).points) {
-    const Run& run = *runs_[p / nf_];
-    if (!run.empty) n += expected_point_steps(c_.sweep.frequencies[p % nf_], run.time_step.dt, rule_);
+    const Run& run = *runs_[p / ppr_];
+    // A refinement slot counts when it runs (its frequency is not known in advance).
+    if (!run.empty && p % ppr_ < nf_) n += expected_point_steps(c_.sweep.frequencies[p % ppr_], run.time_step.dt, rule_);
   }
   return n;
 }
@@ -232,17 +316,33 @@ void FrfStudy::prepare(std::size_t k) {
 
 void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
   const std::vector<std::size_t>& points = tasks().at(task).points;
-  const std::size_t k = points.front() / nf_;
+  const std::size_t k = points.front() / ppr_;
   Run& run = *runs_[k];
+  // The frequency of each point: requested, or planned from the run's earlier rounds (which the
+  // schedulers finish first).
+  std::vector<double> frequency;
+  for (std::size_t p : points) {
+    if (p % ppr_ < nf_) {
+      frequency.push_back(c_.sweep.frequencies[p % ppr_]);
+      continue;
+    }
+    const SlotPlan plan = slot_plan(k, p % ppr_);
+    if (!plan.known) throw Error(fmt::format("{}: started before the points it is planned from", point_label(p)));
+    if (!plan.frequency) {
+      context.done(p, kSkippedSlot);
+      return;  // a slot is a task of its own
+    }
+    frequency.push_back(*plan.frequency);
+  }
   prepare(k);
   if (run.empty) {
-    for (std::size_t p : points)
-      context.done(p, encode_point(linear_frequency_point(*run.structure, c_.sweep.frequencies[p % nf_], run.info.amplitude)));
+    for (std::size_t j = 0; j < points.size(); ++j)
+      context.done(points[j], encode_point(linear_frequency_point(*run.structure, frequency[j], run.info.amplitude)));
     return;
   }
   coupling::CoupledSystem system(*run.structure, run.beds, run.setups);
   for (std::size_t j = 0; j < points.size(); ++j) {
-    const double f = c_.sweep.frequencies[points[j] % nf_];
+    const double f = frequency[j];
     // A point that needs more blocks than expected extends the total as it goes (honest ETA).
     const std::uint64_t budget = expected_point_steps(f, run.time_step.dt, rule_);
     std::uint64_t used = 0;
@@ -252,7 +352,7 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
       context.on_steps(n);
     };
     std::optional<PointRecorder> recorder;
-    if (recording_.any() && k == record_run_ && points[j] % nf_ == record_point_) {
+    if (recording_.any() && k == record_run_ && points[j] % ppr_ == record_point_) {
       const auto spc =
           static_cast<std::uint64_t>(std::ceil(1.0 / (f * run.time_step.dt * c_.run.dem_substeps) - 1e-9));
       recorder.emplace(recording_, f, spc);
@@ -273,11 +373,17 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
 }
 
 void FrfStudy::store(std::size_t point, std::string_view payload) {
+  const std::size_t k = point / ppr_, i = point % ppr_;
+  if (payload == kSkippedSlot) {
+    if (i < nf_) throw Error(fmt::format("point record: {} is a requested point, not a refinement slot", point));
+    runs_.at(k)->skipped.at(i) = 1;
+    return;
+  }
   FrequencyPointResult p = decode_frequency_point(payload);
   if (p.responses.size() != c_.responses.size())
     throw Error(fmt::format("point record: {} response points, the case has {}", p.responses.size(),
                             c_.responses.size()));
-  r_.cases.at(point / nf_).points.at(point % nf_) = std::move(p);
+  r_.cases.at(k).points.at(i) = std::move(p);
 }
 
 FrfStudyResult FrfStudy::finish(double wall_seconds) {
@@ -286,6 +392,31 @@ FrfStudyResult FrfStudy::finish(double wall_seconds) {
   FrfStudyResult r = r_;
   for (std::size_t k = 0; k < runs_.size(); ++k) {
     CaseResult& cr = r.cases[k];
+    // The computed points: requested, then refined; with refinement, in frequency order.
+    std::vector<FrequencyPointResult> points;
+    cr.refined.clear();
+    cr.refined_points = 0;
+    for (std::size_t i = 0; i < ppr_; ++i) {
+      if (runs_[k]->skipped[i]) continue;
+      points.push_back(std::move(cr.points[i]));
+      cr.refined.push_back(i >= nf_ ? 1 : 0);
+      cr.refined_points += i >= nf_ ? 1 : 0;
+    }
+    if (ppr_ > nf_) {
+      std::vector<std::size_t> order(points.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t x, std::size_t y) { return points[x].frequency < points[y].frequency; });
+      cr.points.clear();
+      std::vector<char> refined;
+      for (std::size_t i : order) {
+        cr.points.push_back(std::move(points[i]));
+        refined.push_back(cr.refined[i]);
+      }
+      cr.refined = std::move(refined);
+    } else {
+      cr.points = std::move(points);
+    }
     cr.fills = runs_[k]->fills;
     cr.particles = 0;
     cr.particle_mass = 0.0;
@@ -293,7 +424,7 @@ FrfStudyResult FrfStudy::finish(double wall_seconds) {
       cr.particles += f.count;
       cr.particle_mass += f.particle_mass;
     }
-    finish_case(cr, r);
+    finish_case(cr, r, c_.sweep.refine_tolerance);
   }
   r.summaries = summarise_cases(r.cases, r.fill_seeds);
   r.reference_structure = nullptr;  // the structures live only as long as the study

@@ -12,11 +12,20 @@
 // empty structure's linear peak at the same excitation amplitude, the half-power equivalent
 // damping ratio, and the dissipated power and its split at resonance; over the runs of a case,
 // the mean, the sample standard deviation and the number of fills K of each of these.
+// Refinement (sweep.refine, independent sweeps): each run reserves sweep.refine_points extra
+// point slots after its requested frequencies, in rounds of kRefineRoundPoints; a slot's
+// frequency is planned (sweep_refinement.hpp) from the run's requested points and its earlier
+// rounds, so a round's tasks come after those points' tasks; a slot not needed is recorded as
+// skipped. The finished run lists its points in frequency order, each marked requested or refined.
+// Intervals (frf_intervals.hpp): 95 % intervals of the resonance frequency, peak amplitude, peak
+// reductions and half-power damping ratio of every run, from the points' standard errors and the
+// resolution of the sampled curve; over the fills of a case, see summarise_cases.
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +35,7 @@
 #include "pdamp/dem/time_step.hpp"
 #include "pdamp/study/frequency_point.hpp"
 #include "pdamp/study/point_recording.hpp"
+#include "pdamp/study/frf_intervals.hpp"
 #include "pdamp/study/frf_metrics.hpp"
 #include "pdamp/study/point_study.hpp"
 #include "pdamp/study/sample_statistics.hpp"
@@ -42,7 +52,8 @@ struct CaseResult {
   std::size_t particles = 0;
   double particle_mass = 0.0;  // kg
   dem::TimeStepReport time_step;
-  std::vector<FrequencyPointResult> points;  // in sweep order
+  std::vector<FrequencyPointResult> points;  // in sweep order; refined: in frequency order
+  std::vector<char> refined;                 // per point: 1 when added by refinement
   PeakMetrics peak;                          // first response point, displacement
   double reference_peak = 0.0;               // empty structure, same amplitude and sampling, m
   double reduction_db = 0.0, reduction_percent = 0.0;
@@ -50,6 +61,11 @@ struct CaseResult {
   double reduction_exact_db = 0.0;           // peak against exact_reference_peak, dB
   std::size_t resonance_point = 0;           // index into points of the sample nearest the peak
   bool all_settled = true;
+  std::size_t refined_points = 0;            // points added by refinement
+  bool peak_resolved = false;                // the samples resolve the peak to sweep.refine_tolerance
+  // 95 % intervals (frf_intervals.hpp); NaN ends: none.
+  Interval frequency_interval{}, peak_interval{}, reduction_db_interval{}, reduction_exact_db_interval{},
+      damping_ratio_interval{};
 };
 
 // One case over its fills.
@@ -59,6 +75,11 @@ struct CaseSummary {
   SampleStatistic particles, particle_mass, dt, resonance_frequency, peak_displacement, reference_peak,
       exact_reference_peak, reduction_db, reduction_exact_db, reduction_percent, damping_ratio, power_at_resonance;
   bool all_settled = true;
+  bool peak_resolved = true;  // every run's
+  // 95 % intervals of the means over the fills: half-width sqrt(sum_k h_k^2 / K^2 + (t_{K-1} s / sqrt K)^2),
+  // h_k the runs' half-widths, s the fills' sample standard deviation (none for K = 1).
+  Interval frequency_interval{}, peak_interval{}, reduction_db_interval{}, reduction_exact_db_interval{},
+      damping_ratio_interval{};
 };
 
 // The dissipated power of the particles at the run's resonance sample, W.
@@ -116,6 +137,14 @@ class FrfStudy : public PointStudy {
  private:
   struct Run;
   void prepare(std::size_t run);
+  // A refinement slot (point index within its run >= nf_): `known` once the run's earlier
+  // rounds are in; then its frequency, or none when the slot is not needed.
+  struct SlotPlan {
+    bool known = false;
+    std::optional<double> frequency;
+  };
+  SlotPlan slot_plan(std::size_t run, std::size_t index) const;
+  std::string run_identity(const Run& run) const;
 
   const config::CaseConfig& c_;
   FrfStudyOptions options_;
@@ -124,6 +153,7 @@ class FrfStudy : public PointStudy {
   std::mutex recording_mutex_;
   int jobs_ = 1;
   std::size_t nf_ = 0;
+  std::size_t ppr_ = 0;  // points per run: nf_ requested + the refinement slots
   bool continuation_ = false;
   SteadyStateRule rule_;
   std::map<double, std::unique_ptr<coupling::CoupledStructure>> structures_;

@@ -10,6 +10,10 @@
 //   task:  the unit of work: one point, or a whole continuation branch (a sweep up or down
 //          carries its state from one frequency to the next, so its points run in order, on
 //          one worker). A task is finished when all its points are.
+//   after: the tasks a task waits for (a refinement round of a sweep needs its run's earlier
+//          points: their results choose its frequencies). Every scheduler hands a task out only
+//          once all of them are finished (TaskQueue), and a shard holds a task together with all
+//          the tasks it is linked to (shard_tasks).
 // Serial runs are bitwise repeatable: every task starts from its run's settled beds, so results
 // do not depend on which worker runs it or in which order.
 #include <atomic>
@@ -27,6 +31,7 @@ namespace pdamp::study {
 struct StudyTask {
   std::vector<std::size_t> points;  // run in this order
   double cost = 0.0;                // expected particle-steps (check's estimate), for scheduling
+  std::vector<std::size_t> after;   // tasks that must be finished before this one starts
 };
 
 // Thrown inside a point when a stop is requested: the point is abandoned (never recorded).
@@ -35,6 +40,9 @@ struct PointInterrupted {};
 struct TaskHooks {
   // The next task to run, or none: called from the worker threads, one at a time.
   std::function<std::optional<std::size_t>()> next_task;
+  // After next_task gave none: true when tasks remain that wait for tasks still running, so the
+  // worker waits and asks again (null: none gives the end).
+  std::function<bool()> waiting;
   // A point finished (its encoded result): called one at a time, in finishing order.
   std::function<void(std::size_t point, const std::string& payload)> on_point;
   // Polled during points (about once per cycle); true stops every worker at once, abandoning
@@ -64,6 +72,9 @@ class PointStudy {
   bool task_done(std::size_t task) const;
   bool complete() const;
   std::size_t points_done() const;
+  // The payload a finished point was accepted with (an MPI coordinator sends a task the results
+  // of the tasks it waits for).
+  const std::string& payload(std::size_t point) const { return payloads_.at(point); }
 
   // Runs the tasks handed out by hooks.next_task on `jobs` threads until none is left. Returns
   // false when stopped (hooks.stop); rethrows the first error once every thread has joined.
@@ -86,6 +97,25 @@ class PointStudy {
  private:
   std::vector<StudyTask> tasks_;
   std::vector<char> have_;
+  std::vector<std::string> payloads_;
+};
+
+// The tasks of `order` handed out one at a time, each only once the tasks it comes after are
+// finished: next() gives the first ready one in `order`; waiting() says that tasks remain which
+// wait for tasks handed out and not finished yet (when none is running, what remains can never
+// become ready: it is not waited for). Not thread-safe: the scheduler's lock guards it.
+class TaskQueue {
+ public:
+  TaskQueue(const PointStudy& study, std::vector<std::size_t> order);
+  std::optional<std::size_t> next();
+  bool waiting() const;
+  bool empty() const { return left_.empty(); }
+
+ private:
+  bool ready(std::size_t task) const;
+  const PointStudy& study_;
+  std::vector<std::size_t> left_;     // not handed out, in order
+  std::vector<std::size_t> running_;  // handed out
 };
 
 // Runs every task of `study` in this process, longest first, on its jobs() threads, with a
@@ -98,6 +128,8 @@ std::vector<std::size_t> longest_first(const std::vector<StudyTask>& tasks);
 
 // The tasks of shard `index` (1-based) of `count`: the longest-first list dealt greedily to the
 // least loaded shard (ties to the lowest), a deterministic split of the work by its estimate.
+// Tasks linked by `after` (directly or through others) are dealt as one group, of their summed
+// cost, ranked by that cost (ties by their lowest task index): a shard never waits for another.
 std::vector<std::size_t> shard_tasks(const std::vector<StudyTask>& tasks, std::size_t index, std::size_t count);
 
 }  // namespace pdamp::study
