@@ -43,27 +43,44 @@ std::string folder_hash(const io::FolderState& st, const io::PointJournal::Conte
 std::size_t take_records(study::PointStudy& s, const io::PointJournal::Contents& contents, const std::string& hash,
                          bool any_hash, const io::PointJournal* rewrite_into) {
   // A changed case may number its points differently: a record goes to the point of its inputs.
-  std::map<std::string, std::size_t> by_identity;
-  if (any_hash)
-    for (std::size_t p = 0; p < s.point_count(); ++p) by_identity.emplace(s.point_identity(p), p);
+  // A refinement slot is known by its planned frequency only once its run's earlier points are
+  // in, so records are taken in passes until a pass takes none.
+  std::vector<const io::PointRecord*> left;
+  for (const auto& r : contents.records) left.push_back(&r);
   std::size_t taken = 0;
-  for (const auto& r : contents.records) {
-    std::size_t point = r.point;
-    if (any_hash) {
-      const auto it = by_identity.find(r.identity);
-      if (it == by_identity.end()) continue;
-      point = it->second;
-    } else if (r.hash != hash || r.point >= s.point_count() || r.identity != s.point_identity(r.point)) {
-      continue;
+  for (bool progress = true; progress && !left.empty();) {
+    progress = false;
+    std::map<std::string, std::size_t> by_identity;
+    if (any_hash)
+      for (std::size_t p = 0; p < s.point_count(); ++p)
+        if (!s.has(p)) by_identity.emplace(s.point_identity(p), p);
+    std::vector<const io::PointRecord*> still;
+    for (const io::PointRecord* rp : left) {
+      const io::PointRecord& r = *rp;
+      std::size_t point = r.point;
+      if (any_hash) {
+        const auto it = by_identity.find(r.identity);
+        if (it == by_identity.end() || s.has(it->second)) {
+          still.push_back(rp);
+          continue;
+        }
+        point = it->second;
+      } else if (r.hash != hash || r.point >= s.point_count() || s.has(r.point) ||
+                 r.identity != s.point_identity(r.point)) {
+        still.push_back(rp);
+        continue;
+      }
+      try {
+        s.accept(point, r.payload);
+      } catch (const Error& e) {
+        std::fprintf(stderr, "pdamp: note: ignoring the record of point %zu: %s\n", r.point, e.what());
+        continue;
+      }
+      if (rewrite_into != nullptr) rewrite_into->write({point, hash, r.identity, r.payload}, kCodec);
+      ++taken;
+      progress = true;
     }
-    try {
-      s.accept(point, r.payload);
-    } catch (const Error& e) {
-      std::fprintf(stderr, "pdamp: note: ignoring the record of point %zu: %s\n", r.point, e.what());
-      continue;
-    }
-    if (rewrite_into != nullptr) rewrite_into->write({point, hash, r.identity, r.payload}, kCodec);
-    ++taken;
+    left = std::move(still);
   }
   for (const auto& why : contents.rejected) std::fprintf(stderr, "pdamp: note: ignoring %s\n", why.c_str());
   return taken;

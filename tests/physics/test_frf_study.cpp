@@ -34,6 +34,7 @@ mode = ")" + mode + R"("
 min_cycles = 4
 block_cycles = 2
 max_cycles = 10
+refine = false  # the requested points alone (refinement: test_sweep_refinement_study.cpp)
 [[response]]
 point = [0, 0, 0]
 [study]

@@ -115,7 +115,7 @@ TEST(StudyCases, TidyFrfTableHasExactColumnsAndRows) {
             "displacement_amplitude_m,displacement_phase_rad,velocity_amplitude_m_per_s,velocity_phase_rad,"
             "acceleration_amplitude_m_per_s2,acceleration_phase_rad,peak_displacement_m,rms_displacement_m,"
             "frf_displacement_m_per_N,frf_acceleration_m_per_s2_per_N,settled,linear,cycles_1,dt_s,blocks,"
-            "displacement_spread_m,settle_change");
+            "displacement_spread_m,settle_change,displacement_standard_error_m,refined");
   std::vector<std::string> rows;
   for (std::string line; std::getline(in, line);) rows.push_back(line);
   ASSERT_EQ(rows.size(), 2u * 3u * 2u);  // cases x frequencies x response points
@@ -127,7 +127,7 @@ TEST(StudyCases, TidyFrfTableHasExactColumnsAndRows) {
   std::vector<std::string> cells;
   std::istringstream row(rows[0]);
   for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-  ASSERT_EQ(cells.size(), 26u);
+  ASSERT_EQ(cells.size(), 28u);
   EXPECT_DOUBLE_EQ(std::stod(cells[9]), 0.04);
   EXPECT_DOUBLE_EQ(std::stod(cells[17]), 0.04 / 0.2);
 }

@@ -278,7 +278,7 @@ struct SweepConfig {
   // refine_points more per run around the peak and the half-power points, in rounds of 4, until
   // the peak's frequency and amplitude are resolved to refine_tolerance (relative).
   bool refine = true;
-  double refine_tolerance = 0.002;
+  double refine_tolerance = 0.005;
   int refine_points = 24;    // a multiple of the round size (rounded up when read)
   std::string origin;
 };

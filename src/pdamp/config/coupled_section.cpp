@@ -63,7 +63,7 @@ constexpr KeySpec kCoupledKeys[] = {
             "points, in rounds of 4, until the peak's frequency and amplitude are resolved to `refine_tolerance` "
             "or `refine_points` are spent. Refined points are listed in frequency order (refined = 1). A "
             "continuation sweep (mode up/down) is not refined."},
-    {.path = "sweep.refine_tolerance", .type = ValueType::Real, .unit = "1", .default_toml = "0.002", .min = 0.0,
+    {.path = "sweep.refine_tolerance", .type = ValueType::Real, .unit = "1", .default_toml = "0.005", .min = 0.0,
      .max = 0.5, .min_exclusive = true,
      .doc = "Resolved when the samples either side of the highest lie within this fraction of the resonance "
             "frequency of it, the interpolated peak amplitude exceeds the highest sample by at most this "

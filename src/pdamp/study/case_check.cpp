@@ -128,6 +128,11 @@ std::string check_coupled(const config::CaseConfig& c) {
                    cases.size(), seeds, seed_list(c.run), cases.size() * seeds, c.sweep.frequencies.size(),
                    c.sweep.mode == config::SweepConfig::Mode::Independent ? "independent points" : "continuation sweep",
                    c.responses.size());
+  if (c.sweep.refine && c.sweep.mode == config::SweepConfig::Mode::Independent && c.sweep.refine_points > 0)
+    s += fmt::format("refinement: up to {} more points per run around its peak and half-power points (sweep.refine_points, "
+                     "to sweep.refine_tolerance = {:g}); the run-time estimate below counts the requested frequencies "
+                     "only, each added point costs about as much as one of them\n",
+                     c.sweep.refine_points, c.sweep.refine_tolerance);
   const SteadyStateRule rule = steady_state_rule(c.sweep);
   double particle_steps = 0.0, particle_steps_max = 0.0, rate = 0.0, settle_particle_steps = 0.0;
   std::size_t largest_case = 0;
