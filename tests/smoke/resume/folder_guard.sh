@@ -25,7 +25,10 @@ run -o "$work/fresh_changed" -q "${changed[@]}"
 run -o "$work/out" -v --restart "${changed[@]}" > "$work/restart.log" 2> "$work/restart.err"
 grep -q "previous.1; 18 finished point(s) with unchanged inputs are kept" "$work/restart.err" \
   || { echo "FAIL: --restart did not keep the unchanged points:"; cat "$work/restart.err"; exit 1; }
-(( $(grep -c '^finished point' "$work/restart.log") == 3 )) || { echo "FAIL: --restart did not compute only the 3 new points"; exit 1; }
+# A run's refinement slots (8 per run, sweep.refine_points) are planned from all its requested
+# points, so a run with a new frequency plans them anew: 3 new points and 3 x 8 slots.
+(( $(grep -c '^finished point' "$work/restart.log") == 3 + 24 )) \
+  || { echo "FAIL: --restart did not compute only the 3 new points and their runs' refinement slots"; exit 1; }
 [[ -s $work/out/previous.1/frf.csv ]] || { echo "FAIL: old results not moved aside"; exit 1; }
 same_tables "$work/fresh_changed" "$work/out"
 
