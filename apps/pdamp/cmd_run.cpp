@@ -68,6 +68,16 @@ void print_frequency_response(const study::FrfStudyResult& r, const config::Case
                pm(cs.resonance_frequency, "{:.5g}"), wide, pm(cs.peak_displacement, "{:.4g}"), wide,
                pm(cs.reduction_db, "{:.2f}"), wide, pm(cs.damping_ratio, "{:.4f}"), wide, cs.all_settled ? "yes" : "NO");
   }
+  std::size_t unresolved = 0, refined = 0;
+  for (const auto& cr : r.cases) {
+    unresolved += cr.peak_resolved ? 0 : 1;
+    refined += cr.refined_points;
+  }
+  if (c.sweep.refine && c.sweep.mode == config::SweepConfig::Mode::Independent)
+    fmt::print("refinement added {} point(s); {} of {} runs resolve their peak to sweep.refine_tolerance = {:g}{}\n",
+               refined, r.cases.size() - unresolved, r.cases.size(), c.sweep.refine_tolerance,
+               unresolved > 0 ? " (peak_resolved = 0 in runs.csv: raise sweep.refine_points or refine the grid)" : "");
+  fmt::print("95 % intervals of each figure: <name>_low_<unit>, <name>_high_<unit> in runs.csv and cases.csv\n");
   fmt::print("results in {}/ (frf.csv, cases.csv, runs.csv, energy.csv, summary.json, baseline.csv, resolved.toml, "
              "manifest.json) in {:.1f} s\n", c.run.output, r.wall_seconds);
 }

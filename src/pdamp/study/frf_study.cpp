@@ -343,8 +343,9 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
   coupling::CoupledSystem system(*run.structure, run.beds, run.setups);
   for (std::size_t j = 0; j < points.size(); ++j) {
     const double f = frequency[j];
-    // A point that needs more blocks than expected extends the total as it goes (honest ETA).
-    const std::uint64_t budget = expected_point_steps(f, run.time_step.dt, rule_);
+    // A point that needs more blocks than expected extends the total as it goes (honest ETA); a
+    // refinement slot was not in the total (task_steps): all its steps extend it.
+    const std::uint64_t budget = points[j] % ppr_ < nf_ ? expected_point_steps(f, run.time_step.dt, rule_) : 0;
     std::uint64_t used = 0;
     auto on_steps = [&](std::uint64_t n) {
       if (used + n > budget) context.add_total(used + n - std::max(used, budget));
