@@ -134,13 +134,13 @@ TEST(FrfStudy, FillSeedsGiveRunsAndTheirMeanAndSpread) {
   // The tables: frf.csv and runs.csv one row per run with its fill_seed, cases.csv one row per case.
   const std::string frf = io::read_text_file(folder + "/frf.csv");
   EXPECT_EQ(std::count(frf.begin(), frf.end(), '\n'), 1 + 2);
-  EXPECT_NE(frf.find("count_1,fill_seed,"), std::string::npos);
+  EXPECT_NE(frf.find("count,fill_seed,"), std::string::npos);
   const std::string runs = io::read_text_file(folder + "/runs.csv");
   EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 2);
   const std::string cases = io::read_text_file(folder + "/cases.csv");
   EXPECT_EQ(std::count(cases.begin(), cases.end(), '\n'), 1 + 1);
-  EXPECT_NE(cases.find("fill_seeds_1,"), std::string::npos);
-  EXPECT_NE(cases.find("peak_displacement_m_sd"), std::string::npos);
+  EXPECT_NE(cases.find(",seeds,"), std::string::npos);
+  EXPECT_NE(cases.find("peak_displacement_sd_m"), std::string::npos);
 }
 
 }  // namespace

@@ -173,7 +173,7 @@ TEST(IsolatedDamper, PointNotSteadyByMaxCyclesIsFlagged) {
   const std::string csv = io::damper_csv({r});
   const auto header = csv.substr(0, csv.find('\n'));
   EXPECT_NE(header.find(",settled,"), std::string::npos);
-  EXPECT_NE(header.find("relative_change_1"), std::string::npos);
+  EXPECT_NE(header.find("relative_change,"), std::string::npos);
 }
 
 TEST(IsolatedDamper, TwoFillSeedsGiveTwoBedsAndTheirMeanAndSpread) {
@@ -218,8 +218,8 @@ TEST(IsolatedDamper, TwoFillSeedsGiveTwoBedsAndTheirMeanAndSpread) {
   EXPECT_EQ(csv.substr(0, csv.find(',')), "fill_seed");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   const std::string sum = io::damper_summary_csv(r.summary);
-  EXPECT_NE(sum.find("fill_seeds_1"), std::string::npos);
-  EXPECT_NE(sum.find("dissipated_power_W_sd"), std::string::npos);
+  EXPECT_NE(sum.find(",seeds,"), std::string::npos);
+  EXPECT_NE(sum.find("dissipated_power_sd_W"), std::string::npos);
 }
 
 }  // namespace

@@ -125,7 +125,7 @@ TEST(FemModeFiles, CsvAndVtuAreComplete) {
   const std::vector<std::string> classes{"a", "b", "c"};
   const std::string csv = pdamp::io::modes_csv(m, classes);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
-  EXPECT_EQ(csv.rfind("mode,frequency_hz,damping_ratio,class,", 0), 0u);
+  EXPECT_EQ(csv.rfind("mode,frequency_Hz,damping_ratio,class,", 0), 0u);
   const std::string vtu = pdamp::io::modes_vtu(model, m);
   EXPECT_NE(vtu.find("NumberOfPoints=\"44\" NumberOfCells=\"30\""), std::string::npos);
   EXPECT_NE(vtu.find("Name=\"mode_03\""), std::string::npos);

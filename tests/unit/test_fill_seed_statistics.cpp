@@ -68,9 +68,9 @@ TEST(SeedSummary, IsolatedDamperPointsOverSeeds) {
   EXPECT_TRUE(s[0].all_settled);
   EXPECT_FALSE(s[1].all_settled);  // one seed's run not settled flags the point
   const std::string csv = io::damper_summary_csv(s);
-  EXPECT_EQ(csv.substr(0, csv.find("_sd")),
-            "amplitude_m,frequency_Hz,peak_acceleration_m_per_s2,acceleration_ratio_1,fill_seeds_1,dissipated_power_W,"
-            "dissipated_power_W");  // then its _sd
+  EXPECT_EQ(csv.substr(0, csv.find('\n')).substr(0, csv.find("_sd_W") + 5),
+            "amplitude_m,frequency_Hz,peak_acceleration_m_per_s2,acceleration_ratio,seeds,dissipated_power_W,"
+            "dissipated_power_sd_W");
 }
 
 TEST(SeedSummary, FrequencyResponseCasesOverSeeds) {

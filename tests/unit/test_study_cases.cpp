@@ -110,17 +110,17 @@ TEST(StudyCases, TidyFrfTableHasExactColumnsAndRows) {
   std::string header;
   std::getline(in, header);
   EXPECT_EQ(header,
-            "case,fill_ratio_1,density_kg_per_m3,friction_1,amplitude_N,fill_seed,excitation_amplitude_N,frequency_Hz,"
+            "case,fill_ratio,density_kg_per_m3,friction,amplitude_N,fill_seed,excitation_amplitude_N,frequency_Hz,"
             "response,"
             "displacement_amplitude_m,displacement_phase_rad,velocity_amplitude_m_per_s,velocity_phase_rad,"
             "acceleration_amplitude_m_per_s2,acceleration_phase_rad,peak_displacement_m,rms_displacement_m,"
-            "frf_displacement_m_per_N,frf_acceleration_m_per_s2_per_N,settled,linear,cycles_1,dt_s,blocks,"
+            "frf_displacement_m_per_N,frf_acceleration_m_per_s2_per_N,settled,linear,cycles,dt_s,blocks,"
             "displacement_spread_m,settle_change");
   std::vector<std::string> rows;
   for (std::string line; std::getline(in, line);) rows.push_back(line);
   ASSERT_EQ(rows.size(), 2u * 3u * 2u);  // cases x frequencies x response points
   EXPECT_EQ(rows[0].substr(0, rows[0].find(",40,")),
-            "0,0,7800,0.10000000000000001,0.20000000000000001,5,0.20000000000000001");
+            "0,0,7800,0.1,0.2,5,0.2");
   EXPECT_NE(rows[0].find(",tip,"), std::string::npos);
   EXPECT_NE(rows[1].find(",mid,"), std::string::npos);
   // The FRF column (18th) is the amplitude over the load: 0.04 m / 0.2 N.

@@ -241,7 +241,7 @@ def run_pdamp(pdamp: str, case: Path, work: Path, name: str, nx: int | None = No
         raise SystemExit(2)
     with (out / "modes.csv").open(newline="") as f:
         rows = list(csv.DictReader(f))
-    return [float(r["frequency_hz"]) for r in rows], [r["class"] for r in rows]
+    return [float(r["frequency_Hz"]) for r in rows], [r["class"] for r in rows]
 
 
 def family(name: str) -> str:

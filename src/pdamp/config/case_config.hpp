@@ -238,6 +238,9 @@ struct RunConfig {
   double settle_kinetic_tolerance = 1e-6;  // settled when KE < tol * m g d (per particle)
   std::uint64_t seed = 1;
   int fill_seeds = 1;  // K: every case is run on the fills of seeds seed .. seed + K - 1
+  // study.seed: the seeds every case is run on, when given as a list (then seed is its first and
+  // fill_seeds is 1); empty: seed .. seed + fill_seeds - 1.
+  std::vector<std::uint64_t> seeds;
   std::string output = "results";
   int jobs = 0;  // 0 = all cores
   int dem_substeps = 1;  // DEM steps per structure step (coupled runs)

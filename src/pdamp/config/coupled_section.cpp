@@ -88,6 +88,12 @@ constexpr KeySpec kCoupledKeys[] = {
     {.path = "study.amplitude", .type = ValueType::RealList, .unit = "N or m/s^2", .default_toml = "-",
      .min = 0.0, .max = 1.0e9, .min_exclusive = true,
      .doc = "Excitation amplitudes (instead of a list in excitation.amplitude)."},
+    {.path = "study.seed", .type = ValueType::RealList, .unit = "1", .default_toml = "-", .min = 0.0,
+     .max = 9007199254740992.0,
+     .doc = "Seeds of the random filling (whole numbers, no repeats): every case is run on the fill of each "
+            "seed, an ensemble; runs.csv keeps one row per seed (`fill_seed`), cases.csv and summary.json give "
+            "per case the ensemble mean, the sample standard deviation (`<figure>_sd_<unit>`) and the count "
+            "(`seeds`) of every figure. Instead of run.seed and run.fill_seeds (K consecutive seeds)."},
 };
 
 // Bounds on what a case file may ask for. A case is at least one DEM run per frequency, seconds
@@ -216,6 +222,29 @@ void read_coupled(const Section& root, CaseConfig& c) {
   if (st.has("amplitude") && ex.amplitudes.size() > 1)
     st.fail("amplitude", "give the amplitude list either here or in excitation.amplitude, not both");
   if (st.has("fill_ratio") && st.has("count")) st.fail("count", "vary either fill_ratio or count, not both");
+  if (st.has("seed")) {
+    // The ensemble axis: explicit seeds instead of run.fill_seeds consecutive ones from run.seed.
+    if (c.run.fill_seeds > 1)
+      st.fail("seed", fmt::format("give either study.seed (a list of seeds) or run.fill_seeds = {} (consecutive "
+                                  "seeds from run.seed), not both",
+                                  c.run.fill_seeds));
+    if (c.run.seed != 1)
+      st.fail("seed", fmt::format("study.seed lists the seeds; run.seed = {} would not be read (remove it)", c.run.seed));
+    const std::vector<double> seeds = st.real_list("seed");
+    if (seeds.size() > 1000)
+      st.fail("seed", fmt::format("{} seeds; allowed: at most 1000 (as run.fill_seeds)", seeds.size()));
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+      if (seeds[k] != std::floor(seeds[k]))
+        st.fail("seed", fmt::format("seeds must be whole numbers ({} is not)", seeds[k]));
+      for (std::size_t q = 0; q < k; ++q)
+        if (seeds[q] == seeds[k])
+          st.fail("seed", fmt::format("seed {} is listed twice; allowed: distinct seeds (a repeated seed repeats the "
+                                      "same fill and understates the spread)",
+                                      static_cast<std::uint64_t>(seeds[k])));
+      c.run.seeds.push_back(static_cast<std::uint64_t>(seeds[k]));
+    }
+    c.run.seed = c.run.seeds.front();
+  }
 
   // The number of cases, the product of the list lengths, without overflow.
   if (sw.frequencies.size() > kMaxFrequencies)

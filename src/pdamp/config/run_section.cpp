@@ -32,7 +32,7 @@ constexpr KeySpec kRunKeys[] = {
     {.path = "run.fill_seeds", .type = ValueType::Integer, .unit = "1", .default_toml = "1", .min = 1, .max = 1000,
      .doc = "Number K of fills each case is run on, with fill seeds `seed`, `seed` + 1, ..., `seed` + K - 1; "
             "the tables keep one row per fill (`fill_seed` column) and the summaries give the mean, the sample "
-            "standard deviation and K of every figure."},
+            "standard deviation and K of every figure. An explicit list of seeds: study.seed."},
     {.path = "run.output", .type = ValueType::String, .default_toml = "\"results\"",
      .doc = "Output folder, relative to the working directory."},
     {.path = "run.dem_substeps", .type = ValueType::Integer, .unit = "1", .default_toml = "1", .min = 1,

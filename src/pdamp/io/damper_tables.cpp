@@ -7,6 +7,7 @@
 #include "pdamp/io/json.hpp"
 #include "pdamp/io/table.hpp"
 #include "pdamp/io/damper_tables.hpp"
+#include "pdamp/io/units.hpp"
 
 namespace pdamp::io {
 
@@ -27,21 +28,21 @@ constexpr SummaryFigure kSummaryFigures[] = {
     {"force_amplitude_N", &DamperPointSummary::force_amplitude},
     {"force_phase_rad", &DamperPointSummary::force_phase},
     {"effective_mass_kg", &DamperPointSummary::effective_mass},
-    {"effective_mass_ratio_1", &DamperPointSummary::effective_mass_ratio},
+    {"effective_mass_ratio", &DamperPointSummary::effective_mass_ratio},
     {"effective_damping_N_s_per_m", &DamperPointSummary::effective_damping},
-    {"loss_factor_1", &DamperPointSummary::loss_factor},
+    {"loss_factor", &DamperPointSummary::loss_factor},
 };
 }  // namespace
 
 std::string damper_csv(const std::vector<DamperPointResult>& points) {
-  Table t({"fill_seed", "amplitude_m", "frequency_Hz", "peak_acceleration_m_per_s2", "acceleration_ratio_1",
+  Table t({"fill_seed", "amplitude_m", "frequency_Hz", "peak_acceleration_m_per_s2", "acceleration_ratio",
            "dissipated_power_W", "dissipated_power_standard_error_W", "drive_power_W", "force_amplitude_N",
-           "force_amplitude_standard_error_N", "force_phase_rad", "effective_mass_kg", "effective_mass_ratio_1",
-           "effective_damping_N_s_per_m", "loss_factor_1", "mean_force_x_N", "mean_force_y_N", "mean_force_z_N",
+           "force_amplitude_standard_error_N", "force_phase_rad", "effective_mass_kg", "effective_mass_ratio",
+           "effective_damping_N_s_per_m", "loss_factor", "mean_force_x_N", "mean_force_y_N", "mean_force_z_N",
            "dissipated_normal_damping_J", "dissipated_tangential_damping_J", "dissipated_friction_slip_J",
            "dissipated_rolling_J", "dissipated_particle_particle_J", "dissipated_particle_wall_J",
-           "energy_balance_residual_1", "settled", "cycles_1", "blocks_1", "block_cycles_1", "relative_change_1",
-           "dt_s", "steps_per_cycle_1"});
+           "energy_balance_residual", "settled", "cycles", "blocks", "block_cycles", "relative_change",
+           "dt_s", "steps_per_cycle"});
   for (const auto& p : points) {
     const dem::Dissipation m = p.dissipation_pp + p.dissipation_pw;
     const double w = kTwoPi * p.drive.frequency;
@@ -62,11 +63,11 @@ std::string damper_csv(const std::vector<DamperPointResult>& points) {
 }
 
 std::string damper_summary_csv(const std::vector<DamperPointSummary>& summary) {
-  std::vector<std::string> cols = {"amplitude_m", "frequency_Hz", "peak_acceleration_m_per_s2", "acceleration_ratio_1",
-                                   "fill_seeds_1"};
+  std::vector<std::string> cols = {"amplitude_m", "frequency_Hz", "peak_acceleration_m_per_s2", "acceleration_ratio",
+                                   "seeds"};
   for (const auto& f : kSummaryFigures) {
     cols.emplace_back(f.column);
-    cols.push_back(std::string(f.column) + "_sd");
+    cols.push_back(marked(f.column, "sd"));
   }
   cols.emplace_back("all_settled");
   Table t(cols);
@@ -96,7 +97,7 @@ std::string damper_summary_json(const config::CaseConfig& c, const DamperStudyRe
   j.value("max_cycles", c.sweep.max_cycles);
   j.value("tolerance", c.sweep.tolerance);
   j.end_object();
-  j.begin_array("fill_seeds");
+  j.begin_array("seeds");
   for (const auto& p : r.prepared) j.value("", static_cast<long long>(p.fill_seed));
   j.end_array();
   if (!r.prepared.empty()) {
@@ -127,7 +128,7 @@ std::string damper_summary_json(const config::CaseConfig& c, const DamperStudyRe
     j.begin_object();
     j.value("fill_seed", static_cast<long long>(p.fill_seed));
     j.value("amplitude_m", p.drive.amplitude);
-    j.value("frequency_hz", p.drive.frequency);
+    j.value("frequency_Hz", p.drive.frequency);
     j.value("acceleration_ratio", p.acceleration_ratio);
     j.value("dissipated_power_W", p.dissipated_power);
     j.value("dissipated_power_standard_error_W", p.power_standard_error);
@@ -160,20 +161,18 @@ std::string damper_summary_json(const config::CaseConfig& c, const DamperStudyRe
   for (const auto& s : r.summary) {
     j.begin_object();
     j.value("amplitude_m", s.drive.amplitude);
-    j.value("frequency_hz", s.drive.frequency);
+    j.value("frequency_Hz", s.drive.frequency);
     j.value("acceleration_ratio", s.acceleration_ratio);
-    j.value("fill_seeds", s.seeds);
+    j.value("seeds", s.seeds);
     for (const auto& f : kSummaryFigures) {
-      j.begin_object(f.column);
-      j.value("mean", (s.*f.field).mean);
-      j.value("sd", (s.*f.field).sd);
-      j.end_object();
+      j.value(f.column, (s.*f.field).mean);
+      j.value(marked(f.column, "sd"), (s.*f.field).sd);
     }
     j.value("all_settled", s.all_settled);
     j.end_object();
   }
   j.end_array();
-  j.value("wall_seconds", r.wall_seconds);
+  j.value("wall_time_s", r.wall_seconds);
   j.end_object();
   return j.str();
 }

@@ -10,6 +10,7 @@
 #include "pdamp/io/json.hpp"
 #include "pdamp/io/table.hpp"
 #include "pdamp/io/frf_tables.hpp"
+#include "pdamp/io/units.hpp"
 
 namespace pdamp::io {
 
@@ -20,7 +21,7 @@ namespace {
 
 std::vector<std::string> parameter_columns(const FrfStudyResult& r, bool base) {
   std::vector<std::string> cols = {"case"};
-  for (const auto& p : r.parameters) cols.push_back(fmt::format("{}_{}", p, parameter_unit(p, base)));
+  for (const auto& p : r.parameters) cols.push_back(with_unit(p, parameter_unit(p, base)));
   return cols;
 }
 
@@ -50,7 +51,7 @@ struct CaseFigure {
   double (*run)(const CaseResult&);
 };
 constexpr CaseFigure kCaseFigures[] = {
-    {"particles_1", &CaseSummary::particles, [](const CaseResult& r) { return static_cast<double>(r.particles); }},
+    {"particles", &CaseSummary::particles, [](const CaseResult& r) { return static_cast<double>(r.particles); }},
     {"particle_mass_kg", &CaseSummary::particle_mass, [](const CaseResult& r) { return r.particle_mass; }},
     {"dt_s", &CaseSummary::dt, [](const CaseResult& r) { return r.time_step.dt; }},
     {"resonance_frequency_Hz", &CaseSummary::resonance_frequency, [](const CaseResult& r) { return r.peak.frequency; }},
@@ -62,11 +63,14 @@ constexpr CaseFigure kCaseFigures[] = {
     {"peak_reduction_vs_exact_empty_dB", &CaseSummary::reduction_exact_db,
      [](const CaseResult& r) { return r.reduction_exact_db; }},
     {"peak_reduction_percent", &CaseSummary::reduction_percent, [](const CaseResult& r) { return r.reduction_percent; }},
-    {"equivalent_damping_ratio_1", &CaseSummary::damping_ratio, [](const CaseResult& r) { return r.peak.damping_ratio; }},
+    {"equivalent_damping_ratio", &CaseSummary::damping_ratio, [](const CaseResult& r) { return r.peak.damping_ratio; }},
     {"dissipated_power_at_resonance_W", &CaseSummary::power_at_resonance, power_at_resonance},
 };
 
-std::string load_unit(bool base) { return base ? "per_m_per_s2" : "per_N"; }
+// The units of the FRF columns: displacement and acceleration per unit load, a force (N) or a base
+// acceleration (m/s^2, which makes the displacement FRF s^2 and the acceleration FRF a ratio).
+std::string frf_displacement_column(bool base) { return base ? "frf_displacement_s2" : "frf_displacement_m_per_N"; }
+std::string frf_acceleration_column(bool base) { return base ? "frf_acceleration" : "frf_acceleration_m_per_s2_per_N"; }
 
 }  // namespace
 
@@ -80,9 +84,9 @@ std::string frf_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
                         "velocity_phase_rad", "acceleration_amplitude_m_per_s2", "acceleration_phase_rad",
                         "peak_displacement_m", "rms_displacement_m"})
     cols.push_back(s);
-  cols.push_back(fmt::format("frf_displacement_m_{}", load_unit(base)));
-  cols.push_back(fmt::format("frf_acceleration_m_per_s2_{}", load_unit(base)));
-  for (const char* s : {"settled", "linear", "cycles_1", "dt_s", "blocks", "displacement_spread_m", "settle_change"})
+  cols.push_back(frf_displacement_column(base));
+  cols.push_back(frf_acceleration_column(base));
+  for (const char* s : {"settled", "linear", "cycles", "dt_s", "blocks", "displacement_spread_m", "settle_change"})
     cols.push_back(s);
   Table t(cols);
   for (const auto& cr : r.cases)
@@ -125,10 +129,10 @@ std::string runs_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
 
 std::string cases_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
   std::vector<std::string> cols = parameter_columns(r, c.excitation.kind == config::ExcitationConfig::Kind::Base);
-  cols.emplace_back("fill_seeds_1");
+  cols.emplace_back("seeds");
   for (const auto& f : kCaseFigures) {
     cols.emplace_back(f.column);
-    cols.push_back(std::string(f.column) + "_sd");
+    cols.push_back(marked(f.column, "sd"));
   }
   cols.emplace_back("all_settled");
   Table t(cols);
@@ -150,7 +154,7 @@ std::string energy_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
   for (const char* s : {"frequency_Hz", "block_time_s", "input_power_W", "structural_damping_power_W",
                         "particle_power_W", "normal_damping_W", "tangential_damping_W", "friction_slip_W",
                         "rolling_W", "particle_particle_W", "particle_wall_W", "exchange_power_W",
-                        "balance_residual_1", "dashpot_power_W", "loss_factor", "damper_loss_factor",
+                        "balance_residual", "dashpot_power_W", "loss_factor", "damper_loss_factor",
                         "equivalent_viscous_damping_ratio", "damping_mode", "effective_mass_kg",
                         "effective_damping_N_s_per_m"})
     cols.push_back(s);
@@ -174,8 +178,8 @@ std::string energy_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
   return t.csv();
 }
 
-std::string baseline_csv(const FrfStudyResult& r) {
-  Table b({"frequency_Hz", "frf_displacement_per_unit_load"});
+std::string baseline_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
+  Table b({"frequency_Hz", frf_displacement_column(c.excitation.kind == config::ExcitationConfig::Kind::Base)});
   for (std::size_t i = 0; i < r.baseline_frequencies.size(); ++i)
     b.add_row({Table::number(r.baseline_frequencies[i]), Table::number(r.baseline_amplitude[i])});
   return b.csv();
@@ -191,12 +195,14 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
   j.value("sweep_mode", c.sweep.mode == config::SweepConfig::Mode::Independent ? "independent"
                         : c.sweep.mode == config::SweepConfig::Mode::Up       ? "up"
                                                                                : "down");
-  j.begin_array("natural_frequencies_hz");
+  j.begin_array("natural_frequencies_Hz");
   for (double f : r.frequencies_hz) j.value("", f);
   j.end_array();
   j.begin_object("empty_structure");
-  j.value("resonance_frequency_hz", r.baseline_peak.frequency);
-  j.value("peak_displacement_per_unit_load", r.baseline_peak.amplitude);
+  j.value("resonance_frequency_Hz", r.baseline_peak.frequency);
+  j.value(c.excitation.kind == config::ExcitationConfig::Kind::Base ? "peak_frf_displacement_s2"
+                                                                     : "peak_frf_displacement_m_per_N",
+          r.baseline_peak.amplitude);
   j.value("equivalent_damping_ratio", r.baseline_peak.damping_ratio);
   j.end_object();
   j.begin_array("notes");
@@ -215,13 +221,13 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
       j.end_object();
     }
     j.end_array();
-    j.value("resonance_frequency_hz", cr.peak.frequency);
+    j.value("resonance_frequency_Hz", cr.peak.frequency);
     j.value("resonance_at_sweep_end", !cr.peak.interior);
     j.value("peak_displacement_m", cr.peak.amplitude);
     j.value("empty_peak_displacement_m", cr.reference_peak);
     j.value("exact_empty_peak_displacement_m", cr.exact_reference_peak);
-    j.value("peak_reduction_db", cr.reduction_db);
-    j.value("peak_reduction_vs_exact_empty_db", cr.reduction_exact_db);
+    j.value("peak_reduction_dB", cr.reduction_db);
+    j.value("peak_reduction_vs_exact_empty_dB", cr.reduction_exact_db);
     j.value("peak_reduction_percent", cr.reduction_percent);
     j.value("equivalent_damping_ratio", cr.peak.damping_ratio);
     j.value("half_power_resolved", cr.peak.resolved);
@@ -231,11 +237,11 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
       const double inv = e.block_time > 0 ? 1.0 / e.block_time : 0.0;
       const dem::Dissipation m = e.particle_particle + e.particle_wall;
       j.begin_object("at_resonance");
-      j.value("frequency_hz", cr.points[cr.resonance_point].frequency);
-      j.value("input_power_w", e.input_work * inv);
-      j.value("structural_damping_power_w", e.structural_damping * inv);
-      j.value("particle_dissipated_power_w", e.particle_dissipation() * inv);
-      j.begin_object("particle_power_split_w");
+      j.value("frequency_Hz", cr.points[cr.resonance_point].frequency);
+      j.value("input_power_W", e.input_work * inv);
+      j.value("structural_damping_power_W", e.structural_damping * inv);
+      j.value("particle_dissipated_power_W", e.particle_dissipation() * inv);
+      j.begin_object("particle_power_split_W");
       j.value("normal_damping", m.normal_damping * inv);
       j.value("tangential_damping", m.tangential_damping * inv);
       j.value("friction_slip", m.friction_slip * inv);
@@ -248,7 +254,7 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
     }
     j.end_object();
   };
-  j.begin_array("fill_seeds");
+  j.begin_array("seeds");
   for (std::size_t k = 0; k < r.fill_seeds && k < r.cases.size(); ++k)
     j.value("", static_cast<long long>(r.cases[k].fill_seed));
   j.end_array();
@@ -263,22 +269,10 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
     for (const auto& [name, v] : cs.info.values) j.value(name, v);
     j.end_object();
     j.value("excitation_amplitude", cs.info.amplitude);
-    j.value("fill_seeds", cs.seeds);
-    const std::pair<const char*, const SampleStatistic*> figures[] = {
-        {"particles", &cs.particles},
-        {"particle_mass_kg", &cs.particle_mass},
-        {"resonance_frequency_hz", &cs.resonance_frequency},
-        {"peak_displacement_m", &cs.peak_displacement},
-        {"empty_peak_displacement_m", &cs.reference_peak},
-        {"exact_empty_peak_displacement_m", &cs.exact_reference_peak},
-        {"peak_reduction_db", &cs.reduction_db},
-        {"peak_reduction_vs_exact_empty_db", &cs.reduction_exact_db},
-        {"peak_reduction_percent", &cs.reduction_percent},
-        {"equivalent_damping_ratio", &cs.damping_ratio},
-        {"particle_dissipated_power_at_resonance_w", &cs.power_at_resonance}};
-    for (const auto& [name, st] : figures) {
-      j.value(name, st->mean);
-      j.value(fmt::format("{}_sd", name), st->sd);
+    j.value("seeds", cs.seeds);
+    for (const auto& f : kCaseFigures) {
+      j.value(f.column, (cs.*f.summary).mean);
+      j.value(marked(f.column, "sd"), (cs.*f.summary).sd);
     }
     j.value("all_points_settled", cs.all_settled);
     j.begin_array("runs");
@@ -287,7 +281,7 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
     j.end_object();
   }
   j.end_array();
-  j.value("wall_seconds", r.wall_seconds);
+  j.value("wall_time_s", r.wall_seconds);
   j.end_object();
   return j.str();
 }

@@ -12,7 +12,7 @@ std::string frf_csv(const study::FrfStudyResult& r, const config::CaseConfig& c)
 std::string cases_csv(const study::FrfStudyResult& r, const config::CaseConfig& c);  // per case: mean, sd, K
 std::string runs_csv(const study::FrfStudyResult& r, const config::CaseConfig& c);   // per run (case x fill seed)
 std::string energy_csv(const study::FrfStudyResult& r, const config::CaseConfig& c);
-std::string baseline_csv(const study::FrfStudyResult& r);  // the empty structure's FRF, fine grid
+std::string baseline_csv(const study::FrfStudyResult& r, const config::CaseConfig& c);  // the empty structure's FRF, fine grid
 std::string frf_summary_json(const study::FrfStudyResult& r, const config::CaseConfig& c);
 
 }  // namespace pdamp::io

@@ -70,7 +70,7 @@ JsonWriter& JsonWriter::end_array() {
 
 JsonWriter& JsonWriter::value(std::string_view k, double v) {
   key(k);
-  out_ += std::isfinite(v) ? fmt::format("{:.17g}", v) : std::string("null");
+  out_ += std::isfinite(v) ? fmt::format("{}", v) : std::string("null");
   return *this;
 }
 

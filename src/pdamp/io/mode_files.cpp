@@ -28,16 +28,16 @@ PointVectors mode_vectors(const char* name, const fem::ModalModel& modes, int k,
 std::string modes_csv(const fem::ModalModel& modes, const std::vector<std::string>& classes) {
   const Eigen::MatrixXd eff = modes.effective_mass();
   std::string out =
-      "mode,frequency_hz,damping_ratio,class,effective_mass_x_kg,effective_mass_y_kg,effective_mass_z_kg,"
-      "effective_inertia_rx_kgm2,effective_inertia_ry_kgm2,effective_inertia_rz_kgm2,"
+      "mode,frequency_Hz,damping_ratio,class,effective_mass_x_kg,effective_mass_y_kg,effective_mass_z_kg,"
+      "effective_inertia_rx_kg_m2,effective_inertia_ry_kg_m2,effective_inertia_rz_kg_m2,"
       "fraction_x,fraction_y,fraction_z,fraction_rx,fraction_ry,fraction_rz\n";
   const Eigen::VectorXd f = modes.frequencies_hz();
   for (int k = 0; k < modes.num_modes(); ++k) {
-    out += fmt::format("{},{:.9g},{:.6g},{}", k + 1, f[k], modes.zeta[k], classes.at(static_cast<std::size_t>(k)));
+    out += fmt::format("{},{},{},{}", k + 1, f[k], modes.zeta[k], classes.at(static_cast<std::size_t>(k)));
     // Round-off (fractions below 1e-12) is written as 0.
     const auto fraction = [&](int j) { return modes.rigid_mass[j] > 0 ? eff(j, k) / modes.rigid_mass[j] : 0.0; };
-    for (int j = 0; j < 6; ++j) out += fmt::format(",{:.6g}", fraction(j) < 1e-12 ? 0.0 : eff(j, k));
-    for (int j = 0; j < 6; ++j) out += fmt::format(",{:.6g}", fraction(j) < 1e-12 ? 0.0 : fraction(j));
+    for (int j = 0; j < 6; ++j) out += fmt::format(",{}", fraction(j) < 1e-12 ? 0.0 : eff(j, k));
+    for (int j = 0; j < 6; ++j) out += fmt::format(",{}", fraction(j) < 1e-12 ? 0.0 : fraction(j));
     out += "\n";
   }
   return out;

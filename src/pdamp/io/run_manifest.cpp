@@ -38,11 +38,11 @@ std::string run_manifest(const config::CaseConfig& c, const ManifestInfo& m) {
   if (!m.shard.empty()) j.value("shard", m.shard);
   j.value("mpi_ranks", m.ranks);
   j.value(m.status == "running" ? "started_utc" : "written_utc", stamp);
-  j.value("wall_seconds", m.wall_seconds);
+  j.value("wall_time_s", m.wall_seconds);
   j.value("steps", static_cast<long long>(m.steps));
   j.value("particle_steps", m.particle_steps);
   j.value("threads", m.threads);
-  j.value("particle_steps_per_second", m.wall_seconds > 0 ? m.particle_steps / m.wall_seconds : 0.0);
+  j.value("particle_steps_per_s", m.wall_seconds > 0 ? m.particle_steps / m.wall_seconds : 0.0);
   j.end_object();
   return j.str();
 }

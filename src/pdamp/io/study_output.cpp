@@ -22,7 +22,7 @@ void write_frf_results(const config::CaseConfig& c, const study::FrfStudyResult&
   write_file_atomic(out + "/cases.csv", cases_csv(r, c));
   write_file_atomic(out + "/runs.csv", runs_csv(r, c));
   write_file_atomic(out + "/summary.json", frf_summary_json(r, c));
-  write_file_atomic(out + "/baseline.csv", baseline_csv(r));
+  write_file_atomic(out + "/baseline.csv", baseline_csv(r, c));
   m.steps = 0;
   m.particle_steps = 0.0;
   for (const auto& cr : r.cases)

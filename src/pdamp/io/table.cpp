@@ -12,7 +12,9 @@ void Table::add_row(std::vector<std::string> cells) {
   rows_.push_back(std::move(cells));
 }
 
-std::string Table::number(double v) { return fmt::format("{:.17g}", v); }
+// fmt's "{}" on a double is the shortest text that reads back to the same double (as
+// std::to_chars): 0.1 is written "0.1", not "0.10000000000000001".
+std::string Table::number(double v) { return fmt::format("{}", v); }
 
 std::string Table::csv() const {
   std::string out;

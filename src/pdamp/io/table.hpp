@@ -1,6 +1,7 @@
 #pragma once
-// A tidy table written as CSV: a header of "name_unit" columns, then one row per record.
-// Numbers are written with 17 significant digits (round-trip exact).
+// A tidy table written as CSV: a header of "name_unit" columns (io/units.hpp: the one spelling of
+// each unit; a dimensionless column has no suffix), then one row per record. Numbers are written
+// in the shortest form that reads back to the same double.
 #include <string>
 #include <vector>
 

@@ -21,10 +21,13 @@ namespace pdamp::study {
 
 namespace {
 
-// "1, 2, 3" (or "1 .. 8" for many).
+// "1, 2, 3" (or "1 .. 8" for many consecutive seeds, "3, 17, 40, 41, ..., 99" for a long list).
 std::string seed_list(const config::RunConfig& run) {
   const auto seeds = fill_seeds(run);
-  if (seeds.size() > 4) return fmt::format("{} .. {}", seeds.front(), seeds.back());
+  if (seeds.size() > 4 && seeds.back() - seeds.front() == seeds.size() - 1)
+    return fmt::format("{} .. {}", seeds.front(), seeds.back());
+  if (seeds.size() > 5)
+    return fmt::format("{}, ..., {}", fmt::join(seeds.begin(), seeds.begin() + 4, ", "), seeds.back());
   return fmt::format("{}", fmt::join(seeds, ", "));
 }
 

@@ -84,6 +84,7 @@ std::vector<StudyCase> expand_study(const config::CaseConfig& c) {
 }
 
 std::vector<std::uint64_t> fill_seeds(const config::RunConfig& run) {
+  if (!run.seeds.empty()) return run.seeds;  // study.seed
   std::vector<std::uint64_t> seeds;
   for (int k = 0; k < std::max(run.fill_seeds, 1); ++k) seeds.push_back(run.seed + static_cast<std::uint64_t>(k));
   return seeds;
@@ -94,7 +95,7 @@ std::string parameter_unit(const std::string& name, bool base_excitation) {
   if (name == "diameter") return "m";
   if (name == "youngs_modulus") return "Pa";
   if (name == "amplitude") return base_excitation ? "m_per_s2" : "N";
-  return "1";
+  return "";  // dimensionless: no suffix
 }
 
 }  // namespace pdamp::study

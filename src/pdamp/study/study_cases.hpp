@@ -29,10 +29,12 @@ std::vector<StudyCase> expand_study(const config::CaseConfig& c);
 // unknown name.
 void apply_parameter(config::CaseConfig& c, const std::string& name, double value);
 
-// The fill seeds every case is run on: run.seed, run.seed + 1, ..., run.seed + run.fill_seeds - 1.
+// The fill seeds every case is run on: the list of study.seed (run.seeds) when given, else
+// run.seed, run.seed + 1, ..., run.seed + run.fill_seeds - 1.
 std::vector<std::uint64_t> fill_seeds(const config::RunConfig& run);
 
-// The unit of a study parameter in column headers ("1", "kg_per_m3", "m", ...).
+// The unit of a study parameter in column headers ("kg_per_m3", "m", ...; "" when dimensionless,
+// io/units.hpp).
 std::string parameter_unit(const std::string& name, bool base_excitation);
 
 }  // namespace pdamp::study

@@ -7,6 +7,6 @@ same_tables() {
   for t in "${tables[@]}"; do
     cmp "$1/$t" "$2/$t" || { echo "FAIL: $2/$t differs from $1/$t"; return 1; }
   done
-  cmp <(grep -v wall_seconds "$1/summary.json") <(grep -v wall_seconds "$2/summary.json") \
+  cmp <(grep -v wall_time_s "$1/summary.json") <(grep -v wall_time_s "$2/summary.json") \
     || { echo "FAIL: $2/summary.json differs from $1/summary.json"; return 1; }
 }
