@@ -63,6 +63,11 @@ add_test(NAME smoke.outputs_on_request
          ${CMAKE_CURRENT_BINARY_DIR} $<TARGET_FILE:pdamp_cli> ${CMAKE_SOURCE_DIR}/examples/isolated_damper.toml)
 set_tests_properties(smoke.outputs_on_request PROPERTIES LABELS smoke)
 
+# The plots of a study (PNG and SVG; skipped where /usr/bin/python3 has no matplotlib).
+add_test(NAME smoke.plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots.sh $<TARGET_FILE:pdamp_cli>
+                                  ${CMAKE_CURRENT_BINARY_DIR}/plots)
+set_tests_properties(smoke.plots PROPERTIES LABELS smoke TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 # `pdamp check` says how many fill seeds and runs `run` will do.
 add_test(NAME smoke.check_fill_seeds
          COMMAND pdamp_cli check ${CMAKE_SOURCE_DIR}/examples/isolated_damper.toml --set run.fill_seeds=3)

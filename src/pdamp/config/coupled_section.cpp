@@ -229,7 +229,7 @@ void read_coupled(const Section& root, CaseConfig& c) {
                                   "seeds from run.seed), not both",
                                   c.run.fill_seeds));
     if (c.run.seed != 1)
-      st.fail("seed", fmt::format("study.seed lists the seeds; run.seed = {} would not be read (remove it)", c.run.seed));
+      st.fail("seed", fmt::format("lists the seeds itself; run.seed = {} would not be read (remove run.seed)", c.run.seed));
     const std::vector<double> seeds = st.real_list("seed");
     if (seeds.size() > 1000)
       st.fail("seed", fmt::format("{} seeds; allowed: at most 1000 (as run.fill_seeds)", seeds.size()));

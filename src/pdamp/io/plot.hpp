@@ -9,7 +9,8 @@ namespace pdamp::io {
 // The python3 to use, or "" when none has matplotlib.
 std::string find_plot_python();
 
-// damper.csv -> damper.png (dissipated power and effective mass against frequency, per amplitude).
+// damper.csv -> damper.png and damper.svg (dissipated power and effective mass against frequency, per
+// amplitude and fill seed; error bars from the power's standard error; unsettled points open).
 // Returns false (after a warning on stderr) when no python with matplotlib is found.
 bool plot_damper(const std::string& folder, bool quiet);
 
