@@ -119,6 +119,10 @@ points = defaultdict(lambda: defaultdict(list))
 for r in frf:
     if r["response"] == first_response:
         points[r["case"]][num(r, "frequency_Hz")].append(r)
+def phase_degrees(rad):
+    # In (-270, 90]: a displacement lags its load by 0 to 180 degrees, so wrapping there keeps a
+    # curve through resonance continuous (a lag a little past 180 degrees is not drawn as +170).
+    return (math.degrees(rad) + 270.0) % 360.0 - 270.0
 def case_curve(cid):
     out = []
     for f, rs in sorted(points[cid].items()):
@@ -171,8 +175,8 @@ for p in families:
             ax.errorbar(f, y, yerr=err, fmt="-", color=colour, lw=1.3, capsize=2, elinewidth=0.8, label=text, zorder=2)
             for x in curve:
                 ax.plot(x[0], x[1], "o", ms=4, color=colour, mfc=colour if x[4] else "white", zorder=3)
-                axp.plot(x[0], math.degrees(x[3]), "o", ms=3.5, color=colour, mfc=colour if x[4] else "white")
-            axp.plot(f, [math.degrees(x[3]) for x in curve], "-", color=colour, lw=1)
+                axp.plot(x[0], phase_degrees(x[3]), "o", ms=3.5, color=colour, mfc=colour if x[4] else "white")
+            axp.plot(f, [phase_degrees(x[3]) for x in curve], "-", color=colour, lw=1)
         ax.set_yscale("log")
         ax.set_ylabel(f"|x| / load at {first_response} [{frf_unit}]")
         ax.grid(True, which="both", alpha=0.3)
@@ -188,6 +192,7 @@ for p in families:
         sub += f"; mean of {seed_count} seeds" if seed_count > 1 else ""
         ax.set_title(title + ("\n" + sub.strip("; ") if sub.strip("; ") else ""))
         axp.set_ylabel("phase [°]")
+        axp.set_yticks([-270, -180, -90, 0, 90])
         axp.set_xlabel("frequency [Hz]")
         axp.grid(True, alpha=0.3)
         save(fig, (f"frf_{pname(p)}" if p else "frf") + (f"_{k + 1}" if len(keys) > 1 else ""))

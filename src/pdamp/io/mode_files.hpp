@@ -1,6 +1,6 @@
 #pragma once
 // Result files of a modal analysis.
-//   modes.csv   one row per mode: mode, frequency_hz, damping_ratio, class, effective masses
+//   modes.csv   one row per mode: mode, frequency_Hz, damping_ratio, class, effective masses
 //               (kg for translations, kg m^2 for rotations about the mass centre) and their
 //               fractions of the rigid-body mass of the free DOFs
 //   modes.vtu   the mesh (VTK XML unstructured grid, ASCII) with one point-data vector per mode,
