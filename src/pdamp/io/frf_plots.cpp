@@ -72,7 +72,10 @@ def pretty(col, value):
     p = pname(col)
     scale, unit, _ = SHOW.get(p, (1.0, "", ""))
     v = float(value) * scale
-    text = f"{v:.4g}{unit}"
+    text = f"{v:.4g}"
+    if "e" in text and 1.0 <= abs(v) < 1e9:
+        text = f"{v:.0f}"  # 18000, not 1.8e+04
+    text += unit
     if p == "friction": return f"μ = {text}"
     if p == "restitution": return f"e = {text}"
     if p == "count": return f"{text} particles"
@@ -160,7 +163,7 @@ for p in families:
         fig, (ax, axp) = plt.subplots(2, 1, figsize=(7.5, 6.5), sharex=True, gridspec_kw={"height_ratios": [2.2, 1]})
         if base:
             ax.plot([num(b, "frequency_Hz") for b in base], [num(b, frf_col) for b in base], "-", color="0.25",
-                    lw=1.2, zorder=1, label="empty structure (linear)")
+                    lw=1.2, zorder=1, marker="s" if len(base) < 3 else None, label="empty structure (linear)")
         cmap = plt.get_cmap("viridis")
         for i, c in enumerate(cs):
             curve = case_curve(c["case"])
