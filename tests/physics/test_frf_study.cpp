@@ -143,5 +143,40 @@ TEST(FrfStudy, FillSeedsGiveRunsAndTheirMeanAndSpread) {
   EXPECT_NE(cases.find("peak_displacement_sd_m"), std::string::npos);
 }
 
+TEST(FrfStudy, StudySeedRunsEveryCaseOnTheListedSeeds) {
+  // study.seed = [5, 2]: each case is run on the fills of seed 5 and seed 2, in that order, and a
+  // run is the run a one-seed study with run.seed = 5 (or 2) makes, bit for bit (serial runs
+  // are bitwise repeatable and a run depends on its seed alone). Two seeds give two different
+  // beds (the test above), so a list that were not honoured would fail one of the comparisons.
+  const std::string folder = std::string(testing::TempDir()) + "/pdamp_study_seed";
+  std::filesystem::remove_all(folder);
+  auto c = sdof_study("independent", folder);
+  c.sweep.frequencies = {19.0};
+  c.study.parameters = {{"count", {60.0}}};
+  c.run.seeds = {5, 2};
+  c.run.seed = 5;
+  study::FrfStudyOptions o;
+  o.quiet = true;
+  o.plot = false;
+  o.jobs = 1;
+  const auto r = study::run_frf_study(c, o);
+  ASSERT_EQ(r.cases.size(), 2u);
+  EXPECT_EQ(r.cases[0].fill_seed, 5u);
+  EXPECT_EQ(r.cases[1].fill_seed, 2u);
+  EXPECT_EQ(r.summaries.at(0).seeds, 2u);
+  auto one = c;
+  one.run.seeds.clear();
+  for (const std::uint64_t seed : {5u, 2u}) {
+    one.run.seed = seed;
+    const auto single = study::run_frf_study(one, o);
+    ASSERT_EQ(single.cases.size(), 1u);
+    const auto& ens = r.cases[seed == 5u ? 0 : 1];
+    EXPECT_EQ(single.cases[0].fill_seed, seed);
+    EXPECT_EQ(single.cases[0].points.at(0).responses.at(0).displacement.amplitude,
+              ens.points.at(0).responses.at(0).displacement.amplitude)
+        << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace pdamp
