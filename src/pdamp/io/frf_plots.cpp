@@ -21,6 +21,7 @@ from collections import defaultdict
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+import matplotlib.ticker
 from matplotlib.lines import Line2D
 
 folder = sys.argv[1] if len(sys.argv) > 1 else "."
@@ -122,10 +123,15 @@ points = defaultdict(lambda: defaultdict(list))
 for r in frf:
     if r["response"] == first_response:
         points[r["case"]][num(r, "frequency_Hz")].append(r)
-def phase_degrees(rad):
-    # In (-270, 90]: a displacement lags its load by 0 to 180 degrees, so wrapping there keeps a
-    # curve through resonance continuous (a lag a little past 180 degrees is not drawn as +170).
-    return (math.degrees(rad) + 270.0) % 360.0 - 270.0
+def phase_curve(radians):
+    # Unwrapped along the frequencies (each step the nearest of the 2 pi multiples, so a curve
+    # through resonance stays continuous), then shifted by whole turns to start in (-270, 90] deg.
+    out = []
+    for r in radians:
+        d = math.degrees(r)
+        out.append(d if not out else d - 360.0 * round((d - out[-1]) / 360.0))
+    shift = 360.0 * math.floor((out[0] + 270.0) / 360.0) if out else 0.0
+    return [d - shift for d in out]
 def case_curve(cid):
     out = []
     for f, rs in sorted(points[cid].items()):
@@ -176,10 +182,11 @@ for p in families:
             y = [x[1] for x in curve]
             err = [[x[2][0] for x in curve], [x[2][1] for x in curve]]
             ax.errorbar(f, y, yerr=err, fmt="-", color=colour, lw=1.3, capsize=2, elinewidth=0.8, label=text, zorder=2)
-            for x in curve:
+            phase = phase_curve([x[3] for x in curve])
+            for x, ph in zip(curve, phase):
                 ax.plot(x[0], x[1], "o", ms=4, color=colour, mfc=colour if x[4] else "white", zorder=3)
-                axp.plot(x[0], phase_degrees(x[3]), "o", ms=3.5, color=colour, mfc=colour if x[4] else "white")
-            axp.plot(f, [phase_degrees(x[3]) for x in curve], "-", color=colour, lw=1)
+                axp.plot(x[0], ph, "o", ms=3.5, color=colour, mfc=colour if x[4] else "white")
+            axp.plot(f, phase, "-", color=colour, lw=1)
         ax.set_yscale("log")
         ax.set_ylabel(f"|x| / load at {first_response} [{frf_unit}]")
         ax.grid(True, which="both", alpha=0.3)
@@ -194,8 +201,8 @@ for p in families:
         sub = ("" if p and pname(p) == "amplitude" else excitation_text(amps)) + (f"; {fixed}" if fixed else "")
         sub += f"; mean of {seed_count} seeds" if seed_count > 1 else ""
         ax.set_title(title + ("\n" + sub.strip("; ") if sub.strip("; ") else ""))
-        axp.set_ylabel("phase [°]")
-        axp.set_yticks([-270, -180, -90, 0, 90])
+        axp.set_ylabel("phase of x to load [°]")
+        axp.yaxis.set_major_locator(matplotlib.ticker.MultipleLocator(90))
         axp.set_xlabel("frequency [Hz]")
         axp.grid(True, alpha=0.3)
         save(fig, (f"frf_{pname(p)}" if p else "frf") + (f"_{k + 1}" if len(keys) > 1 else ""))
