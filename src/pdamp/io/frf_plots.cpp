@@ -243,8 +243,12 @@ for p in params:
     axes[1].legend()
     amps = [c[q] for c in cases for q in params if pname(q) == "amplitude"] or \
            [num(r, [c for c in r if c.startswith("excitation_amplitude")][0]) for r in frf[:1]]
-    how = (f"error bars: interval columns, else standard error over {seed_count} seeds" if seed_count > 1
-           else "error bars: interval columns where the tables have them")
+    if marked(reduction, "low") in header:
+        how = "error bars: the intervals of the tables"
+    elif seed_count > 1:
+        how = f"error bars: standard error over {seed_count} seeds"
+    else:
+        how = "one seed, no interval in the tables"
     axes[0].set_title(f"Peak reduction against {NAMES.get(pname(p), pname(p))}\n"
                       + ("" if pname(p) == "amplitude" else excitation_text(amps) + "; ") + how)
     save(fig, f"reduction_{pname(p)}")
