@@ -61,7 +61,7 @@ TEST(AtomicFile, WritesWholeFileAndLeavesNoTemporary) {
 TEST(Table, RoundTripsNumbersAndChecksRowWidth) {
   Table t({"x_m", "y_N"});
   t.add_row({Table::number(0.1), Table::number(1.0 / 3.0)});
-  EXPECT_EQ(t.csv(), "x_m,y_N\n0.10000000000000001,0.33333333333333331\n");
+  EXPECT_EQ(t.csv(), "x_m,y_N\n0.1,0.3333333333333333\n");  // shortest text that reads back exactly
   EXPECT_EQ(std::stod(Table::number(1.0 / 3.0)), 1.0 / 3.0);
   EXPECT_THROW(t.add_row({"1"}), std::logic_error);
 }
