@@ -1,6 +1,7 @@
 // The tables of an isolated-damper study: damper.csv (one row per fill seed and drive point),
-// damper_summary.csv (one row per drive point: mean, sample standard deviation and K over the fill
-// seeds) and summary.json. Units are in the headers.
+// damper_summary.csv (one row per drive point: mean, sample standard deviation <name>_sd_<unit>
+// and the count `seeds` over the fill seeds) and summary.json. The names carry their units in the
+// one spelling of io/units.hpp.
 #include <fmt/format.h>
 
 #include "pdamp/io/fill_json.hpp"

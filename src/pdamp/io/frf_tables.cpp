@@ -1,7 +1,9 @@
 // The tables of a frequency-response study: frf.csv (tidy: one row per run x frequency x
-// response point), runs.csv (one row per run: a case on one fill seed), cases.csv (one row per
-// case: mean, sample standard deviation and K over the fill seeds), energy.csv (one row per run x
-// frequency) and summary.json. Every varied parameter is a column; units are in the headers.
+// response point), runs.csv (one row per run: a case on one seed), cases.csv (one row per case:
+// over its seeds, run.fill_seeds or study.seed, the ensemble mean of every figure, its sample
+// standard deviation <name>_sd_<unit> and the count `seeds`), energy.csv (one row per run x
+// frequency), baseline.csv and summary.json (the same names as the tables). Every varied
+// parameter is a column; the names carry their units in the one spelling of io/units.hpp.
 #include <fmt/format.h>
 
 #include <cmath>
