@@ -9,6 +9,8 @@
 #include <set>
 #include <vector>
 
+#include "pdamp/config/case_config.hpp"
+#include "pdamp/core/error.hpp"
 #include "pdamp/study/frf_intervals.hpp"
 #include "pdamp/study/point_study.hpp"
 #include "pdamp/study/sweep_refinement.hpp"
@@ -257,6 +259,44 @@ TEST(TaskScheduling, ShardsKeepLinkedTasksTogether) {
   const std::vector<StudyTask> free = {{{0}, 3.0, {}}, {{1}, 2.0, {}}, {{2}, 2.0, {}}, {{3}, 1.0, {}}};
   EXPECT_EQ(shard_tasks(free, 1, 2), (std::vector<std::size_t>{0, 3}));
   EXPECT_EQ(shard_tasks(free, 2, 2), (std::vector<std::size_t>{1, 2}));
+}
+
+const char* kSdofCase = R"(
+[structure]
+kind = "sdof"
+sdof = { mass = 0.5, stiffness = 7895.6835, damping_ratio = 0.02, axis = "z" }
+[[damper]]
+cavity = { shape = "box", size = [0.012, 0.012, 0.012] }
+particles = { diameter = 0.002, count = 4 }
+[excitation]
+kind = "force"
+point = [0, 0, 0]
+amplitude = 2.0
+[[response]]
+point = [0, 0, 0]
+)";
+
+std::string refine_error(const std::string& sweep) {
+  try {
+    (void)config::read_case_text(std::string(kSdofCase) + "[sweep]\nfrequencies = [19.0, 20.0]\n" + sweep, "case.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SweepRefinementConfig, DefaultsRoundingAndRanges) {
+  const auto c = config::read_case_text(std::string(kSdofCase) + "[sweep]\nfrequencies = [19.0, 20.0]\n", "case.toml");
+  EXPECT_TRUE(c.sweep.refine);
+  EXPECT_EQ(c.sweep.refine_tolerance, 0.005);
+  EXPECT_EQ(c.sweep.refine_points, 24);
+  const auto r = config::read_case_text(
+      std::string(kSdofCase) + "[sweep]\nfrequencies = [19.0, 20.0]\nrefine_points = 5\n", "case.toml");
+  EXPECT_EQ(r.sweep.refine_points, 8);  // whole rounds of 4
+  EXPECT_NE(refine_error("refine_tolerance = 0.0\n").find("sweep.refine_tolerance"), std::string::npos);
+  EXPECT_NE(refine_error("refine_tolerance = 0.7\n").find("sweep.refine_tolerance"), std::string::npos);
+  EXPECT_NE(refine_error("refine_points = -4\n").find("sweep.refine_points"), std::string::npos);
+  EXPECT_NE(refine_error("refine = 1\n").find("sweep.refine"), std::string::npos);
 }
 
 }  // namespace

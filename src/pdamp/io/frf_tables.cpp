@@ -1,7 +1,9 @@
 // The tables of a frequency-response study: frf.csv (tidy: one row per run x frequency x
-// response point), runs.csv (one row per run: a case on one fill seed), cases.csv (one row per
-// case: mean, sample standard deviation and K over the fill seeds), energy.csv (one row per run x
-// frequency) and summary.json. Every varied parameter is a column; units are in the headers.
+// response point), runs.csv (one row per run: a case on one seed), cases.csv (one row per case:
+// over its seeds, run.fill_seeds or study.seed, the ensemble mean of every figure, its sample
+// standard deviation <name>_sd_<unit> and the count `seeds`), energy.csv (one row per run x
+// frequency), baseline.csv and summary.json (the same names as the tables). Every varied
+// parameter is a column; the names carry their units in the one spelling of io/units.hpp.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -10,6 +12,7 @@
 #include "pdamp/io/json.hpp"
 #include "pdamp/io/table.hpp"
 #include "pdamp/io/frf_tables.hpp"
+#include "pdamp/io/units.hpp"
 
 namespace pdamp::io {
 
@@ -20,7 +23,7 @@ namespace {
 
 std::vector<std::string> parameter_columns(const FrfStudyResult& r, bool base) {
   std::vector<std::string> cols = {"case"};
-  for (const auto& p : r.parameters) cols.push_back(fmt::format("{}_{}", p, parameter_unit(p, base)));
+  for (const auto& p : r.parameters) cols.push_back(with_unit(p, parameter_unit(p, base)));
   return cols;
 }
 
@@ -56,7 +59,7 @@ struct CaseFigure {
   Interval CaseSummary::*case_interval = nullptr;
 };
 constexpr CaseFigure kCaseFigures[] = {
-    {"particles_1", &CaseSummary::particles, [](const CaseResult& r) { return static_cast<double>(r.particles); }},
+    {"particles", &CaseSummary::particles, [](const CaseResult& r) { return static_cast<double>(r.particles); }},
     {"particle_mass_kg", &CaseSummary::particle_mass, [](const CaseResult& r) { return r.particle_mass; }},
     {"dt_s", &CaseSummary::dt, [](const CaseResult& r) { return r.time_step.dt; }},
     {"resonance_frequency_Hz", &CaseSummary::resonance_frequency, [](const CaseResult& r) { return r.peak.frequency; },
@@ -75,13 +78,16 @@ constexpr CaseFigure kCaseFigures[] = {
      "peak_reduction_vs_exact_empty_high_dB", &CaseResult::reduction_exact_db_interval,
      &CaseSummary::reduction_exact_db_interval},
     {"peak_reduction_percent", &CaseSummary::reduction_percent, [](const CaseResult& r) { return r.reduction_percent; }},
-    {"equivalent_damping_ratio_1", &CaseSummary::damping_ratio, [](const CaseResult& r) { return r.peak.damping_ratio; },
+    {"equivalent_damping_ratio", &CaseSummary::damping_ratio, [](const CaseResult& r) { return r.peak.damping_ratio; },
      "equivalent_damping_ratio_low", "equivalent_damping_ratio_high", &CaseResult::damping_ratio_interval,
      &CaseSummary::damping_ratio_interval},
     {"dissipated_power_at_resonance_W", &CaseSummary::power_at_resonance, power_at_resonance},
 };
 
-std::string load_unit(bool base) { return base ? "per_m_per_s2" : "per_N"; }
+// The units of the FRF columns: displacement and acceleration per unit load, a force (N) or a base
+// acceleration (m/s^2, which makes the displacement FRF s^2 and the acceleration FRF a ratio).
+std::string frf_displacement_column(bool base) { return base ? "frf_displacement_s2" : "frf_displacement_m_per_N"; }
+std::string frf_acceleration_column(bool base) { return base ? "frf_acceleration" : "frf_acceleration_m_per_s2_per_N"; }
 
 }  // namespace
 
@@ -95,10 +101,11 @@ std::string frf_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
                         "velocity_phase_rad", "acceleration_amplitude_m_per_s2", "acceleration_phase_rad",
                         "peak_displacement_m", "rms_displacement_m"})
     cols.push_back(s);
-  cols.push_back(fmt::format("frf_displacement_m_{}", load_unit(base)));
-  cols.push_back(fmt::format("frf_acceleration_m_per_s2_{}", load_unit(base)));
-  for (const char* s : {"settled", "linear", "cycles_1", "dt_s", "blocks", "displacement_spread_m", "settle_change",
-                        "displacement_standard_error_m", "refined"})
+  cols.push_back(frf_displacement_column(base));
+  cols.push_back(frf_acceleration_column(base));
+  for (const char* s : {"settled", "linear", "cycles", "dt_s", "blocks", "displacement_spread_m", "settle_change",
+                        "displacement_standard_error_m", "displacement_amplitude_low_m", "displacement_amplitude_high_m",
+                        "refined"})
     cols.push_back(s);
   Table t(cols);
   for (const auto& cr : r.cases)
@@ -121,9 +128,14 @@ std::string frf_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
         row.push_back(fmt::format("{}", p.blocks));
         row.push_back(Table::number(q < p.displacement_spread.size() ? p.displacement_spread[q] : 0.0));
         row.push_back(Table::number(p.settle_change));
-        // The standard error of the block means (study/frf_intervals.hpp).
-        row.push_back(Table::number(point_standard_error(
-            q < p.displacement_spread.size() ? p.displacement_spread[q] : 0.0, p.blocks, p.linear)));
+        // The standard error of the block means (study/frf_intervals.hpp), and the amplitude's 95 %
+        // interval from it: |X| -+ t_{0.975, blocks - 1} u (a linear point: |X| itself).
+        const double u = point_standard_error(q < p.displacement_spread.size() ? p.displacement_spread[q] : 0.0,
+                                              p.blocks, p.linear);
+        const double half = u > 0 ? student_t_975(p.blocks - 1) * u : u;
+        row.push_back(Table::number(u));
+        row.push_back(Table::number(m.displacement.amplitude - half));
+        row.push_back(Table::number(m.displacement.amplitude + half));
         row.push_back(i < cr.refined.size() && cr.refined[i] ? "1" : "0");
         t.add_row(std::move(row));
       }
@@ -163,10 +175,10 @@ std::string runs_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
 
 std::string cases_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
   std::vector<std::string> cols = parameter_columns(r, c.excitation.kind == config::ExcitationConfig::Kind::Base);
-  cols.emplace_back("fill_seeds_1");
+  cols.emplace_back("seeds");
   for (const auto& f : kCaseFigures) {
     cols.emplace_back(f.column);
-    cols.push_back(std::string(f.column) + "_sd");
+    cols.push_back(marked(f.column, "sd"));
     if (f.low != nullptr) {
       cols.emplace_back(f.low);
       cols.emplace_back(f.high);
@@ -198,7 +210,7 @@ std::string energy_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
   for (const char* s : {"frequency_Hz", "block_time_s", "input_power_W", "structural_damping_power_W",
                         "particle_power_W", "normal_damping_W", "tangential_damping_W", "friction_slip_W",
                         "rolling_W", "particle_particle_W", "particle_wall_W", "exchange_power_W",
-                        "balance_residual_1", "dashpot_power_W", "loss_factor", "damper_loss_factor",
+                        "balance_residual", "dashpot_power_W", "loss_factor", "damper_loss_factor",
                         "equivalent_viscous_damping_ratio", "damping_mode", "effective_mass_kg",
                         "effective_damping_N_s_per_m"})
     cols.push_back(s);
@@ -222,8 +234,8 @@ std::string energy_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
   return t.csv();
 }
 
-std::string baseline_csv(const FrfStudyResult& r) {
-  Table b({"frequency_Hz", "frf_displacement_per_unit_load"});
+std::string baseline_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
+  Table b({"frequency_Hz", frf_displacement_column(c.excitation.kind == config::ExcitationConfig::Kind::Base)});
   for (std::size_t i = 0; i < r.baseline_frequencies.size(); ++i)
     b.add_row({Table::number(r.baseline_frequencies[i]), Table::number(r.baseline_amplitude[i])});
   return b.csv();
@@ -239,12 +251,14 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
   j.value("sweep_mode", c.sweep.mode == config::SweepConfig::Mode::Independent ? "independent"
                         : c.sweep.mode == config::SweepConfig::Mode::Up       ? "up"
                                                                                : "down");
-  j.begin_array("natural_frequencies_hz");
+  j.begin_array("natural_frequencies_Hz");
   for (double f : r.frequencies_hz) j.value("", f);
   j.end_array();
   j.begin_object("empty_structure");
-  j.value("resonance_frequency_hz", r.baseline_peak.frequency);
-  j.value("peak_displacement_per_unit_load", r.baseline_peak.amplitude);
+  j.value("resonance_frequency_Hz", r.baseline_peak.frequency);
+  j.value(c.excitation.kind == config::ExcitationConfig::Kind::Base ? "peak_frf_displacement_s2"
+                                                                     : "peak_frf_displacement_m_per_N",
+          r.baseline_peak.amplitude);
   j.value("equivalent_damping_ratio", r.baseline_peak.damping_ratio);
   j.end_object();
   j.begin_array("notes");
@@ -263,44 +277,35 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
       j.end_object();
     }
     j.end_array();
-    j.value("resonance_frequency_hz", cr.peak.frequency);
+    j.value("resonance_frequency_Hz", cr.peak.frequency);
     j.value("resonance_at_sweep_end", !cr.peak.interior);
     j.value("peak_displacement_m", cr.peak.amplitude);
     j.value("empty_peak_displacement_m", cr.reference_peak);
     j.value("exact_empty_peak_displacement_m", cr.exact_reference_peak);
-    j.value("peak_reduction_db", cr.reduction_db);
-    j.value("peak_reduction_vs_exact_empty_db", cr.reduction_exact_db);
+    j.value("peak_reduction_dB", cr.reduction_db);
+    j.value("peak_reduction_vs_exact_empty_dB", cr.reduction_exact_db);
     j.value("peak_reduction_percent", cr.reduction_percent);
     j.value("equivalent_damping_ratio", cr.peak.damping_ratio);
     j.value("half_power_resolved", cr.peak.resolved);
     j.value("all_points_settled", cr.all_settled);
     j.value("refined_points", cr.refined_points);
     j.value("peak_resolved", cr.peak_resolved);
-    // 95 % intervals (null: none).
-    const std::pair<const char*, const Interval*> intervals[] = {
-        {"resonance_frequency_hz", &cr.frequency_interval},
-        {"peak_displacement_m", &cr.peak_interval},
-        {"peak_reduction_db", &cr.reduction_db_interval},
-        {"peak_reduction_vs_exact_empty_db", &cr.reduction_exact_db_interval},
-        {"equivalent_damping_ratio", &cr.damping_ratio_interval}};
-    j.begin_object("intervals_95");
-    for (const auto& [name, iv] : intervals) {
-      j.begin_array(name);
-      j.value("", iv->low);
-      j.value("", iv->high);
-      j.end_array();
-    }
-    j.end_object();
+    // 95 % intervals (null: none), named as the tables' columns.
+    for (const auto& f : kCaseFigures)
+      if (f.low != nullptr) {
+        j.value(f.low, (cr.*f.run_interval).low);
+        j.value(f.high, (cr.*f.run_interval).high);
+      }
     if (!cr.points.empty()) {
       const PointEnergy& e = cr.points[cr.resonance_point].energy;
       const double inv = e.block_time > 0 ? 1.0 / e.block_time : 0.0;
       const dem::Dissipation m = e.particle_particle + e.particle_wall;
       j.begin_object("at_resonance");
-      j.value("frequency_hz", cr.points[cr.resonance_point].frequency);
-      j.value("input_power_w", e.input_work * inv);
-      j.value("structural_damping_power_w", e.structural_damping * inv);
-      j.value("particle_dissipated_power_w", e.particle_dissipation() * inv);
-      j.begin_object("particle_power_split_w");
+      j.value("frequency_Hz", cr.points[cr.resonance_point].frequency);
+      j.value("input_power_W", e.input_work * inv);
+      j.value("structural_damping_power_W", e.structural_damping * inv);
+      j.value("particle_dissipated_power_W", e.particle_dissipation() * inv);
+      j.begin_object("particle_power_split_W");
       j.value("normal_damping", m.normal_damping * inv);
       j.value("tangential_damping", m.tangential_damping * inv);
       j.value("friction_slip", m.friction_slip * inv);
@@ -313,7 +318,7 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
     }
     j.end_object();
   };
-  j.begin_array("fill_seeds");
+  j.begin_array("seeds");
   for (std::size_t k = 0; k < r.fill_seeds && k < r.cases.size(); ++k)
     j.value("", static_cast<long long>(r.cases[k].fill_seed));
   j.end_array();
@@ -328,46 +333,26 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
     for (const auto& [name, v] : cs.info.values) j.value(name, v);
     j.end_object();
     j.value("excitation_amplitude", cs.info.amplitude);
-    j.value("fill_seeds", cs.seeds);
-    const std::pair<const char*, const SampleStatistic*> figures[] = {
-        {"particles", &cs.particles},
-        {"particle_mass_kg", &cs.particle_mass},
-        {"resonance_frequency_hz", &cs.resonance_frequency},
-        {"peak_displacement_m", &cs.peak_displacement},
-        {"empty_peak_displacement_m", &cs.reference_peak},
-        {"exact_empty_peak_displacement_m", &cs.exact_reference_peak},
-        {"peak_reduction_db", &cs.reduction_db},
-        {"peak_reduction_vs_exact_empty_db", &cs.reduction_exact_db},
-        {"peak_reduction_percent", &cs.reduction_percent},
-        {"equivalent_damping_ratio", &cs.damping_ratio},
-        {"particle_dissipated_power_at_resonance_w", &cs.power_at_resonance}};
-    for (const auto& [name, st] : figures) {
-      j.value(name, st->mean);
-      j.value(fmt::format("{}_sd", name), st->sd);
+    j.value("seeds", cs.seeds);
+    for (const auto& f : kCaseFigures) {
+      j.value(f.column, (cs.*f.summary).mean);
+      j.value(marked(f.column, "sd"), (cs.*f.summary).sd);
     }
     j.value("all_points_settled", cs.all_settled);
     j.value("peak_resolved", cs.peak_resolved);
-    const std::pair<const char*, const Interval*> intervals[] = {
-        {"resonance_frequency_hz", &cs.frequency_interval},
-        {"peak_displacement_m", &cs.peak_interval},
-        {"peak_reduction_db", &cs.reduction_db_interval},
-        {"peak_reduction_vs_exact_empty_db", &cs.reduction_exact_db_interval},
-        {"equivalent_damping_ratio", &cs.damping_ratio_interval}};
-    j.begin_object("intervals_95");  // of the means over the fills (null: none)
-    for (const auto& [name, iv] : intervals) {
-      j.begin_array(name);
-      j.value("", iv->low);
-      j.value("", iv->high);
-      j.end_array();
-    }
-    j.end_object();
+    // 95 % intervals of the means over the seeds (null: none), named as the tables' columns.
+    for (const auto& f : kCaseFigures)
+      if (f.low != nullptr) {
+        j.value(f.low, (cs.*f.case_interval).low);
+        j.value(f.high, (cs.*f.case_interval).high);
+      }
     j.begin_array("runs");
     for (std::size_t k = q * cs.seeds; k < (q + 1) * cs.seeds && k < r.cases.size(); ++k) write_run(r.cases[k]);
     j.end_array();
     j.end_object();
   }
   j.end_array();
-  j.value("wall_seconds", r.wall_seconds);
+  j.value("wall_time_s", r.wall_seconds);
   j.end_object();
   return j.str();
 }
