@@ -11,12 +11,12 @@
 
 namespace pdamp::study {
 
+std::uint64_t point_steps_per_cycle(double frequency, double step) {
+  return static_cast<std::uint64_t>(std::ceil(1.0 / (frequency * step) - 1e-9));
+}
+
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
-
-std::uint64_t steps_per_cycle(double frequency, double dem_dt) {
-  return static_cast<std::uint64_t>(std::ceil(1.0 / (frequency * dem_dt) - 1e-9));
-}
 
 struct Snapshot {
   coupling::StructureLedger structure;
@@ -117,11 +117,6 @@ DampingFigures damping_figures(const DampingProbe& p, const PointEnergy& e, cons
 }
 }  // namespace
 
-std::uint64_t expected_point_steps(double frequency, double dem_dt, const SteadyStateRule& rule) {
-  return static_cast<std::uint64_t>(std::ceil(rule.min_cycles + 2.0 * rule.block_cycles)) *
-         steps_per_cycle(frequency, dem_dt);
-}
-
 FrequencyPointResult run_frequency_point(coupling::CoupledSystem& system, double frequency, double amplitude,
                                          double dem_dt, const SteadyStateRule& rule, bool start_linear,
                                          const std::function<void(std::uint64_t)>& on_steps, int substeps,
@@ -130,7 +125,7 @@ FrequencyPointResult run_frequency_point(coupling::CoupledSystem& system, double
   r.frequency = frequency;
   r.amplitude = amplitude;
   const auto m = static_cast<std::uint64_t>(std::max(1, substeps));
-  const std::uint64_t spc = steps_per_cycle(frequency, dem_dt * static_cast<double>(m));  // structure steps
+  const std::uint64_t spc = point_steps_per_cycle(frequency, dem_dt * static_cast<double>(m));  // structure steps
   const double dt = 1.0 / (frequency * static_cast<double>(spc));
   r.dt = dt / static_cast<double>(m);
   system.set_drive(frequency, amplitude, dt, static_cast<int>(m));

@@ -106,7 +106,9 @@ FrequencyPointResult run_frequency_point(coupling::CoupledSystem& system, double
 // The same point from the linear response of the structure alone (no particles).
 FrequencyPointResult linear_frequency_point(const coupling::CoupledStructure& s, double frequency, double amplitude);
 
-// Expected steps of a point that settles after two blocks (for progress estimates).
-std::uint64_t expected_point_steps(double frequency, double dem_dt, const SteadyStateRule& rule);
+// Steps of `step` per cycle at `frequency`: ceil(1 / (f step)), the count every point runs per
+// cycle (with step = m dt_DEM, the structure's step). Expected and largest steps of a point:
+// frf_preparation.hpp.
+std::uint64_t point_steps_per_cycle(double frequency, double step);
 
 }  // namespace pdamp::study

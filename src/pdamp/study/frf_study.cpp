@@ -18,27 +18,15 @@
 
 namespace pdamp::study {
 
-// Everything a run (a case on one fill) needs to run its frequency points.
+// A run's fill, poured and settled when a task of the run first needs it.
 struct FrfStudy::Run {
-  StudyCase info;
-  std::uint64_t seed = 0;
-  std::vector<dem::DamperSetup> setups;
-  const coupling::CoupledStructure* structure = nullptr;
-  bool empty = true;  // no particle at all: linear response
-  std::size_t particles = 0;
-  dem::TimeStepReport time_step;
+  const PreparedRun* prepared = nullptr;
   std::once_flag filled;
   std::vector<dem::ParticleBed> beds;  // settled
   std::vector<dem::FillReport> fills;
 };
 
 namespace {
-
-double cavity_scale_of(const StudyCase& sc) {
-  for (const auto& [name, v] : sc.values)
-    if (name == "cavity_scale") return v;
-  return 1.0;
-}
 
 void finish_case(CaseResult& cr, const FrfStudyResult& r) {
   std::vector<double> f, a;
@@ -73,38 +61,22 @@ void finish_case(CaseResult& cr, const FrfStudyResult& r) {
 
 }  // namespace
 
-FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) : c_(c), options_(options) {
-  // Runs: every case on every fill seed, case-major.
-  const std::vector<StudyCase> study_cases = expand_study(c);
-  const std::vector<std::uint64_t> seeds = fill_seeds(c.run);
-  r_.fill_seeds = seeds.size();
-  r_.parameters = study_parameter_names(c);
-  jobs_ = resolve_jobs(options.jobs, c.run.jobs);
-  nf_ = c.sweep.frequencies.size();
-  continuation_ = c.sweep.mode != config::SweepConfig::Mode::Independent;
-  rule_ = steady_state_rule(c.sweep);
+FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options)
+    : FrfStudy(c, options, prepare_frf_study(c)) {}
 
-  // The structure (one per cavity scale: the cavities' placement depends on their size).
-  for (const auto& sc : study_cases)
-    for (std::uint64_t seed : seeds) {
-      auto run = std::make_unique<Run>();
-      run->info = sc;
-      run->seed = seed;
-      Rng rng(seed);
-      for (std::size_t d = 0; d < sc.config.dampers.size(); ++d)
-        run->setups.push_back(dem::make_damper_setup(sc.config.dampers[d], d, rng));
-      dem::require_separate_cavities(run->setups, sc.config.dampers);
-      auto& slot = structures_[cavity_scale_of(sc)];
-      if (!slot)
-        slot = std::make_unique<coupling::CoupledStructure>(coupling::build_coupled_structure(sc.config, run->setups));
-      run->structure = slot.get();
-      for (const auto& s : run->setups) {
-        run->empty = run->empty && s.radii.empty();
-        run->particles += s.radii.size();
-      }
-      runs_.push_back(std::move(run));
-    }
-  const coupling::CoupledStructure& base = *structures_.begin()->second;
+FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options, FrfPreparation preparation)
+    : c_(c), options_(options), prep_(std::move(preparation)) {
+  r_.fill_seeds = prep_.seeds.size();
+  r_.parameters = prep_.parameters;
+  jobs_ = resolve_jobs(options.jobs, c.run.jobs);
+  nf_ = prep_.points_per_run();
+  continuation_ = prep_.continuation;
+  rule_ = prep_.rule;
+  for (const auto& pr : prep_.runs) {
+    runs_.push_back(std::make_unique<Run>());
+    runs_.back()->prepared = &pr;
+  }
+  const coupling::CoupledStructure& base = prep_.base_structure();
   r_.reference_structure = &base;
   r_.notes = base.notes;
   for (int k = 0; k < base.num_modes(); ++k) r_.frequencies_hz.push_back(base.modes.omega[k] / (2 * M_PI));
@@ -121,20 +93,6 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) 
   r_.baseline_peak = exact_peak_metrics([&](double f) { return std::abs(coupling::linear_response(base, f).at(0)); },
                                         fmin, fmax, r_.frequencies_hz);
 
-  // The step of every run (from the empty structure's linear cavity speeds: no fill needed).
-  for (auto& run : runs_) {
-    if (run->empty) continue;
-    double v_cavity = 0.0;
-    for (std::size_t d = 0; d < run->setups.size(); ++d)
-      for (double f : c.sweep.frequencies)
-        v_cavity = std::max(v_cavity, coupling::linear_cavity_speed(*run->structure, d, f) * run->info.amplitude);
-    const double v_max = run->info.config.run.max_impact_speed.value_or(
-        dem::default_impact_speed(run->setups, v_cavity, run->info.config.run.gravity));
-    run->time_step = dem::choose_time_step(run->info.config.run, run->setups, v_max, c.source_file);
-    for (double f : c.sweep.frequencies)  // the structure's step: dem_substeps DEM steps
-      dem::require_steps_per_cycle(run->time_step.dt * run->info.config.run.dem_substeps, f, c.sweep.origin);
-  }
-
   // The recorded point (output.time_history, output.vtk_every): one run, one frequency.
   recording_ = RecordingRequest{c.output.time_history, static_cast<std::uint64_t>(c.output.history_every),
                                 static_cast<std::uint64_t>(c.output.vtk_every), c.output.record_cycles};
@@ -147,7 +105,7 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) 
     for (std::size_t i = 1; i < nf_; ++i)
       if (std::abs(c.sweep.frequencies[i] - target) < std::abs(c.sweep.frequencies[record_point_] - target))
         record_point_ = i;
-    r_.recording_note = runs_[record_run_]->empty
+    r_.recording_note = prep_.runs[record_run_].empty
                             ? fmt::format("output: run {} holds no particles (a linear point): nothing to record; "
                                           "choose another with output.record_run", record_run_)
                             : fmt::format("output: recording run {} at {:.6g} Hz", record_run_,
@@ -156,45 +114,26 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) 
 
   r_.cases.resize(runs_.size());
   for (std::size_t k = 0; k < runs_.size(); ++k) {
+    const PreparedRun& pr = prep_.runs[k];
     CaseResult& cr = r_.cases[k];
-    cr.info = runs_[k]->info;
-    cr.fill_seed = runs_[k]->seed;
-    cr.seed_index = k % seeds.size();
-    cr.time_step = runs_[k]->time_step;
+    cr.info = pr.info;
+    cr.fill_seed = pr.seed;
+    cr.seed_index = pr.seed_index;
+    cr.time_step = pr.time_step;
     cr.points.assign(nf_, {});
   }
-
-  // The tasks: one per (run, frequency), or one per run for a continuation sweep.
-  std::vector<StudyTask> tasks;
-  for (std::size_t k = 0; k < runs_.size(); ++k) {
-    auto cost = [&](std::size_t i) {
-      if (runs_[k]->empty) return 0.0;
-      return static_cast<double>(expected_point_steps(c.sweep.frequencies[i], runs_[k]->time_step.dt, rule_)) *
-             static_cast<double>(runs_[k]->particles);
-    };
-    if (continuation_) {
-      StudyTask t;
-      for (std::size_t i = 0; i < nf_; ++i) {
-        t.points.push_back(k * nf_ + i);
-        t.cost += cost(i);
-      }
-      tasks.push_back(std::move(t));
-    } else {
-      for (std::size_t i = 0; i < nf_; ++i) tasks.push_back({{k * nf_ + i}, cost(i)});
-    }
-  }
-  set_tasks(std::move(tasks), runs_.size() * nf_);
+  set_tasks(prep_.study_tasks(), runs_.size() * nf_);
 }
 
 FrfStudy::~FrfStudy() = default;
 
 std::string FrfStudy::point_label(std::size_t point) const {
-  const Run& run = *runs_.at(point / nf_);
+  const PreparedRun& run = prep_.runs.at(point / nf_);
   return fmt::format("case {} fill seed {} at {:g} Hz", run.info.index, run.seed, c_.sweep.frequencies[point % nf_]);
 }
 
 std::string FrfStudy::point_identity(std::size_t point) const {
-  const Run& run = *runs_.at(point / nf_);
+  const PreparedRun& run = prep_.runs.at(point / nf_);
   std::string s = fmt::format("case {} seed {} amplitude {:016x} frequency {:016x} dt {:016x} particles {}",
                               run.info.index, run.seed, std::bit_cast<std::uint64_t>(run.info.amplitude),
                               std::bit_cast<std::uint64_t>(c_.sweep.frequencies[point % nf_]),
@@ -203,29 +142,23 @@ std::string FrfStudy::point_identity(std::size_t point) const {
   return s;
 }
 
-std::uint64_t FrfStudy::task_steps(std::size_t task) const {
-  std::uint64_t n = 0;
-  for (std::size_t p : tasks().at(task).points) {
-    const Run& run = *runs_[p / nf_];
-    if (!run.empty) n += expected_point_steps(c_.sweep.frequencies[p % nf_], run.time_step.dt, rule_);
-  }
-  return n;
-}
+std::uint64_t FrfStudy::task_steps(std::size_t task) const { return prep_.tasks.at(task).steps; }
 
 void FrfStudy::prepare(std::size_t k) {
-  Run& run = *runs_[k];
-  std::call_once(run.filled, [&] {
+  Run& state = *runs_[k];
+  const PreparedRun& run = *state.prepared;
+  std::call_once(state.filled, [&] {
     if (run.empty) return;
     const config::RunConfig& rc = run.info.config.run;
     Rng rng(run.seed + 1);
     for (const auto& s : run.setups) {
       dem::ParticleBed bed = dem::make_bed(s, rc.gravity);
-      dem::SettleSettings settle{run.time_step.dt, rc.settle_time_limit, rc.settle_kinetic_tolerance, {}};
+      dem::SettleSettings settle{run.settle.dt, run.settle.time_limit, run.settle.kinetic_tolerance, {}};
       if (!options_.quiet)  // status lines of long fills
         settle.report = [](const std::string& line) { std::fprintf(stderr, "pdamp: filling %s\n", line.c_str()); };
-      run.fills.push_back(dem::fill_cavity(bed, s.radii, s.density, s.fill, settle, rng,
-                                           fmt::format("{}: {}.particles (case {})", c_.source_file, s.name, k)));
-      run.beds.push_back(std::move(bed));
+      state.fills.push_back(dem::fill_cavity(bed, s.radii, s.density, s.fill, settle, rng,
+                                             fmt::format("{}: {}.particles (case {})", c_.source_file, s.name, k)));
+      state.beds.push_back(std::move(bed));
     }
   });
 }
@@ -233,18 +166,19 @@ void FrfStudy::prepare(std::size_t k) {
 void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
   const std::vector<std::size_t>& points = tasks().at(task).points;
   const std::size_t k = points.front() / nf_;
-  Run& run = *runs_[k];
+  Run& state = *runs_[k];
+  const PreparedRun& run = *state.prepared;
   prepare(k);
   if (run.empty) {
     for (std::size_t p : points)
       context.done(p, encode_point(linear_frequency_point(*run.structure, c_.sweep.frequencies[p % nf_], run.info.amplitude)));
     return;
   }
-  coupling::CoupledSystem system(*run.structure, run.beds, run.setups);
+  coupling::CoupledSystem system(*run.structure, state.beds, run.setups);
   for (std::size_t j = 0; j < points.size(); ++j) {
     const double f = c_.sweep.frequencies[points[j] % nf_];
     // A point that needs more blocks than expected extends the total as it goes (honest ETA).
-    const std::uint64_t budget = expected_point_steps(f, run.time_step.dt, rule_);
+    const std::uint64_t budget = expected_point_steps(f, run.time_step.dt, prep_.substeps, rule_);
     std::uint64_t used = 0;
     auto on_steps = [&](std::uint64_t n) {
       if (used + n > budget) context.add_total(used + n - std::max(used, budget));

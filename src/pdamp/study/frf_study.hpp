@@ -25,6 +25,7 @@
 #include "pdamp/dem/filling.hpp"
 #include "pdamp/dem/time_step.hpp"
 #include "pdamp/study/frequency_point.hpp"
+#include "pdamp/study/frf_preparation.hpp"
 #include "pdamp/study/point_recording.hpp"
 #include "pdamp/study/frf_metrics.hpp"
 #include "pdamp/study/point_study.hpp"
@@ -93,13 +94,17 @@ struct FrfStudyResult {
   double wall_seconds = 0.0;
 };
 
-// The study as points and tasks (point_study.hpp). Construction builds the structures, chooses
-// every run's time step and lays out the tasks; a run's fill is poured and settled when a task of
-// that run first needs it (or by finish()), so a shard or a rank fills only the runs it computes.
+// The study as points and tasks (point_study.hpp). Its structures, every run's time step and
+// settling, and its tasks are those of prepare_frf_study (frf_preparation.hpp), the preparation
+// `pdamp check` estimates from; a run's fill is poured and settled when a task of that run first
+// needs it (or by finish()), so a shard or a rank fills only the runs it computes.
 class FrfStudy : public PointStudy {
  public:
   FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options);
+  FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options, FrfPreparation preparation);
   ~FrfStudy() override;
+
+  const FrfPreparation& preparation() const { return prep_; }
 
   std::string point_label(std::size_t point) const override;
   std::string point_identity(std::size_t point) const override;
@@ -126,7 +131,7 @@ class FrfStudy : public PointStudy {
   std::size_t nf_ = 0;
   bool continuation_ = false;
   SteadyStateRule rule_;
-  std::map<double, std::unique_ptr<coupling::CoupledStructure>> structures_;
+  FrfPreparation prep_;
   std::vector<std::unique_ptr<Run>> runs_;
   FrfStudyResult r_;  // filled as points come in
 };
