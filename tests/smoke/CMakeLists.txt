@@ -42,6 +42,18 @@ foreach(example ${examples})
   set_tests_properties(smoke.example.${name} PROPERTIES LABELS smoke TIMEOUT 300)
 endforeach()
 
+# The seed study's script (examples/seed_study/run_all.sh): its three runs shortened to one
+# frequency and a few cycles, the claims table, and the figures where matplotlib is installed.
+add_test(NAME smoke.example.seed_study_script
+         COMMAND bash -c "set -e; rm -rf $0; SEED_STUDY_QUIET=1 PDAMP=$1 bash $2 $0 --set 'sweep.frequencies=[134.0]' \
+           --set sweep.min_cycles=2 --set sweep.block_cycles=2 --set sweep.max_cycles=4; \
+           grep -q 'Denser particles damp better' $0/claims.md; \
+           if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then \
+             for f in validation_frf fill_frf density_peak; do test -s $0/figures/$f.png; test -s $0/figures/$f.svg; done; fi"
+         ${CMAKE_CURRENT_BINARY_DIR}/examples/seed_study_script $<TARGET_FILE:pdamp_cli>
+         ${CMAKE_SOURCE_DIR}/examples/seed_study/run_all.sh)
+set_tests_properties(smoke.example.seed_study_script PROPERTIES LABELS smoke TIMEOUT 300)
+
 # Bad input of a coupled case: misplaced cavity, attachment or response point, no frequencies.
 bad_input(cavity_off_structure "cavity_off_structure.toml:6: damper\\[0\\].cavity.center: the box does not sit on the structure: 22.5 mm between it and the surface")
 bad_input(cavity_over_edge "cavity_over_edge.toml:6: damper\\[0\\].cavity.center: the box's footprint leaves the structure by 8.0 mm beyond its edge at \\(0.182, 0, 0\\) m \\(50 % of its area over nothing")
