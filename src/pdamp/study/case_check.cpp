@@ -123,12 +123,14 @@ std::string check_coupled(const config::CaseConfig& c) {
   } else {
     const SteppingTrial& t = e.trial;
     const PreparedRun& tr = prep.runs[t.run];
-    s += fmt::format("trial of case {} ({} spheres{}): poured and settled in {:.3g} s ({} steps), then coupled at "
-                     "{:.5g} Hz: {} steps in {:.3g} s wall, {:.3g} s CPU: {:.3g} particle-steps/s wall, {:.3g} per "
-                     "CPU-second\n",
+    std::string at;
+    for (const TrialPoint& q : t.points)
+      at += fmt::format("{}{:.5g} Hz: {} steps in {:.3g} s wall, {:.3g} s CPU ({:.3g} particle-steps per CPU-second)",
+                        at.empty() ? "" : "; ", q.frequency, q.steps, q.wall_seconds, q.cpu_seconds,
+                        static_cast<double>(q.steps) * static_cast<double>(t.spheres) / q.cpu_seconds);
+    s += fmt::format("trial of case {} ({} spheres{}): poured and settled in {:.3g} s ({} steps), then coupled at {}\n",
                      tr.info.index, t.spheres, t.scaled ? ", in a cavity scaled down to that count" : "",
-                     t.fill_wall_seconds, t.fill_steps, t.frequency, t.steps, t.wall_seconds, t.cpu_seconds,
-                     1.0 / t.wall_per_particle_step(), 1.0 / t.cpu_per_particle_step());
+                     t.fill_wall_seconds, t.fill_steps, at);
     s += fmt::format("estimated run time on {} worker(s) ({} cores): about {} (fill and settle {} CPU, points {} CPU; "
                      "longest task {}), at most {} if every point runs to sweep.max_cycles; {} CPU in all\n",
                      e.workers, cores, seconds(e.wall), seconds(e.fill_cpu), seconds(e.points_cpu),

@@ -77,25 +77,30 @@ SteppingTrial run_trial(const config::CaseConfig& c, const FrfPreparation& p) {
   t.fill_wall_seconds = fill_clock.wall();
   t.fill_cpu_seconds = fill_clock.cpu();
 
-  coupling::CoupledSystem system(*run.structure, std::move(beds), setups);
-  t.frequency = busiest_frequency(p, *run.structure);
+  // The lowest, the busiest and the highest sweep frequency.
+  const auto [lo, hi] = std::minmax_element(p.frequencies.begin(), p.frequencies.end());
+  std::vector<double> freqs = {*lo, busiest_frequency(p, *run.structure), *hi};
+  std::sort(freqs.begin(), freqs.end());
+  freqs.erase(std::unique(freqs.begin(), freqs.end()), freqs.end());
   const int m = p.substeps;
-  const std::uint64_t spc = point_steps_per_cycle(t.frequency, run.time_step.dt * m);
-  system.set_drive(t.frequency, run.info.amplitude, 1.0 / (t.frequency * static_cast<double>(spc)), m);
-  system.start_from_linear_steady_state();
-  // The warm-up of a point (the bed, carried rigidly at first, takes cycles to be thrown about:
-  // the first cycles step about three times faster than the shaken bed), then one block.
-  const Clock warm;
-  const auto warm_steps = static_cast<std::uint64_t>(std::ceil(p.rule.min_cycles)) * spc;
-  for (std::uint64_t i = 0; i < warm_steps && (i % 16 != 0 || warm.wall() < kTrialWarmSeconds); ++i) system.step();
-  const Clock timed;
-  const auto timed_steps = static_cast<std::uint64_t>(std::max(1.0, std::floor(p.rule.block_cycles))) * spc;
-  std::uint64_t n = 0;
-  for (; n < timed_steps && (n % 16 != 0 || timed.wall() < kTrialSeconds); ++n) system.step();
-  t.wall_seconds = timed.wall();
-  t.cpu_seconds = timed.cpu();
-  t.steps = n * static_cast<std::uint64_t>(m);
-  t.done = t.steps > 0 && t.spheres > 0;
+  for (double f : freqs) {
+    coupling::CoupledSystem system(*run.structure, beds, setups);  // from the settled beds, as a point
+    const std::uint64_t spc = point_steps_per_cycle(f, run.time_step.dt * m);
+    system.set_drive(f, run.info.amplitude, 1.0 / (f * static_cast<double>(spc)), m);
+    system.start_from_linear_steady_state();
+    // The warm-up of a point (the bed, carried rigidly at first, takes cycles to be thrown about:
+    // the first cycles step faster than the shaken bed), then one block.
+    const Clock warm;
+    const auto warm_steps = static_cast<std::uint64_t>(std::ceil(p.rule.min_cycles)) * spc;
+    for (std::uint64_t i = 0; i < warm_steps && (i % 16 != 0 || warm.wall() < kTrialWarmSeconds); ++i) system.step();
+    const Clock timed;
+    const auto timed_steps = static_cast<std::uint64_t>(std::max(1.0, std::floor(p.rule.block_cycles))) * spc;
+    std::uint64_t n = 0;
+    for (; n < timed_steps && (n % 16 != 0 || timed.wall() < kTrialSeconds); ++n) system.step();
+    t.points.push_back({f, n * static_cast<std::uint64_t>(m), timed.wall(), timed.cpu()});
+  }
+  t.done = t.spheres > 0 && !t.points.empty();
+  for (const auto& q : t.points) t.done = t.done && q.steps > 0;
   return t;
 }
 
@@ -127,12 +132,32 @@ dem::DamperSetup trial_setup(const dem::DamperSetup& d, std::size_t max_spheres)
   return t;
 }
 
-double SteppingTrial::wall_per_particle_step() const {
-  return done ? wall_seconds / (static_cast<double>(steps) * static_cast<double>(spheres)) : 0.0;
+namespace {
+// Seconds per particle-step at f from the trial points' `seconds` (linear between them).
+template <class Seconds>
+double per_particle_step(const SteppingTrial& t, double f, Seconds seconds) {
+  if (!t.done) return 0.0;
+  auto tau = [&](const TrialPoint& q) {
+    return seconds(q) / (static_cast<double>(q.steps) * static_cast<double>(t.spheres));
+  };
+  const auto& pts = t.points;
+  if (f <= pts.front().frequency) return tau(pts.front());
+  if (f >= pts.back().frequency) return tau(pts.back());
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    if (f <= pts[i].frequency) {
+      const double w = (f - pts[i - 1].frequency) / (pts[i].frequency - pts[i - 1].frequency);
+      return (1.0 - w) * tau(pts[i - 1]) + w * tau(pts[i]);
+    }
+  return tau(pts.back());
+}
+}  // namespace
+
+double SteppingTrial::wall_per_particle_step(double frequency) const {
+  return per_particle_step(*this, frequency, [](const TrialPoint& q) { return q.wall_seconds; });
 }
 
-double SteppingTrial::cpu_per_particle_step() const {
-  return done ? cpu_seconds / (static_cast<double>(steps) * static_cast<double>(spheres)) : 0.0;
+double SteppingTrial::cpu_per_particle_step(double frequency) const {
+  return per_particle_step(*this, frequency, [](const TrialPoint& q) { return q.cpu_seconds; });
 }
 
 double schedule_wall_time(const std::vector<std::size_t>& order, const std::vector<double>& task_seconds,
@@ -164,7 +189,6 @@ RunEstimate estimate_frf_run(const config::CaseConfig& c, const FrfPreparation& 
   e.max_cycles = max_point_cycles(p.rule);
   e.trial = run_trial(c, p);
   const SteppingTrial& t = e.trial;
-  const double tau_wall = t.wall_per_particle_step(), tau_cpu = t.cpu_per_particle_step();
   const std::size_t nf = p.points_per_run();
 
   // Fills, per run: the trial's fill scaled by spheres and by the step.
@@ -183,22 +207,32 @@ RunEstimate estimate_frf_run(const config::CaseConfig& c, const FrfPreparation& 
     }
   }
 
-  // Points.
+  // Points, each at the trial's rate for its frequency.
   std::vector<double> task_max_wall;
   std::vector<std::size_t> task_run;
   for (const PreparedTask& task : p.tasks) {
     const std::size_t k = task.points.front() / std::max<std::size_t>(1, nf);
-    const double n = static_cast<double>(p.runs[k].particles);
+    const PreparedRun& run = p.runs[k];
+    const double n = static_cast<double>(run.particles);
     task_run.push_back(k);
     e.steps += task.steps;
     e.max_steps += task.max_steps;
     e.particle_steps += static_cast<double>(task.steps) * n;
     e.max_particle_steps += static_cast<double>(task.max_steps) * n;
-    e.task_wall.push_back(static_cast<double>(task.steps) * n * tau_wall);
-    task_max_wall.push_back(static_cast<double>(task.max_steps) * n * tau_wall);
+    double wall = 0.0, max_wall = 0.0;
+    for (std::size_t point : task.points) {
+      if (run.empty) continue;
+      const double f = p.frequencies[point % nf];
+      const double steps = static_cast<double>(expected_point_steps(f, run.time_step.dt, p.substeps, p.rule)) * n;
+      const double most = static_cast<double>(max_point_steps(f, run.time_step.dt, p.substeps, p.rule)) * n;
+      wall += steps * t.wall_per_particle_step(f);
+      max_wall += most * t.wall_per_particle_step(f);
+      e.points_cpu += steps * t.cpu_per_particle_step(f);
+      e.max_points_cpu += most * t.cpu_per_particle_step(f);
+    }
+    e.task_wall.push_back(wall);
+    task_max_wall.push_back(max_wall);
   }
-  e.points_cpu = e.particle_steps * tau_cpu;
-  e.max_points_cpu = e.max_particle_steps * tau_cpu;
   const std::vector<std::size_t> order = longest_first(p.study_tasks());
   e.wall = schedule_wall_time(order, e.task_wall, task_run, e.run_fill_wall, e.workers);
   e.max_wall = schedule_wall_time(order, task_max_wall, task_run, e.run_fill_wall, e.workers);

@@ -5,8 +5,9 @@
 //
 // Trial: the run with the most spheres has its beds poured and settled (dem::fill_cavity, the
 // run's own fill) and is then stepped coupled to its structure (coupling::CoupledSystem, the
-// step every point takes) at the sweep frequency of the largest linear response, from the
-// linear steady state: the warm-up of a point untimed (ceil(sweep.min_cycles) cycles: the bed,
+// step every point takes) at the lowest sweep frequency, the one of the largest linear response
+// and the highest, each from the settled beds and the linear steady state, as a point starts:
+// the warm-up of a point untimed (ceil(sweep.min_cycles) cycles: the bed,
 // carried rigidly at first, takes cycles to be thrown about, and the first cycles step about
 // three times faster than the shaken bed), then one block (sweep.block_cycles) timed.
 // Bounded: a bed of more than kTrialSpheres spheres is replaced by kTrialSpheres of them in a
@@ -14,8 +15,10 @@
 // stops after kTrialWarmSeconds and the timed stepping after kTrialSeconds of wall time. Both wall time and this thread's CPU time are
 // measured: wall time under the machine's present load, CPU time without it.
 // Model, per run r with n_r spheres and step dt_r:
-//   stepping  t = steps x n_r x tau,  tau = trial time / (trial steps x trial spheres)
-//             (a step's cost is linear in the sphere count; the structure's part is small);
+//   stepping  t = steps x n_r x tau(f),  tau = trial time / (trial steps x trial spheres) at the
+//             trial frequencies, linear in f between them (the cost of a step is linear in the
+//             sphere count, the structure's part is small; it depends on how the bed moves:
+//             1.3e7 to 2.5e7 particle-steps per CPU-second over the quickstart's sweep);
 //   fill      t = t_fill,trial x (n_r / n_trial) x (dt_trial / dt_r)
 //             (the simulated settling time is set by gravity and the bed, not by dt).
 // Steps per point: the preparation's expected count, the fewest the steady-state rule allows
@@ -34,25 +37,32 @@
 namespace pdamp::study {
 
 inline constexpr std::size_t kTrialSpheres = 1000;
-inline constexpr double kTrialWarmSeconds = 3.0;
-inline constexpr double kTrialSeconds = 2.0;
+inline constexpr double kTrialWarmSeconds = 1.5;  // per trial frequency
+inline constexpr double kTrialSeconds = 1.0;      // per trial frequency
 
 // The damper as a bounded trial builds it: at most `max_spheres` of its spheres in its cavity
 // scaled down by the same volume ratio (a dimension not below three of its largest spheres).
 dem::DamperSetup trial_setup(const dem::DamperSetup& d, std::size_t max_spheres);
+
+// One trial frequency: DEM steps timed, their wall and CPU seconds.
+struct TrialPoint {
+  double frequency = 0.0;  // Hz
+  std::uint64_t steps = 0;
+  double wall_seconds = 0.0, cpu_seconds = 0.0;
+};
 
 struct SteppingTrial {
   bool done = false;              // false: every run is linear (nothing to step)
   std::size_t run = 0;            // the run whose beds were used
   std::size_t spheres = 0;        // in the trial beds
   bool scaled = false;            // cavity scaled down (more than kTrialSpheres spheres)
-  double frequency = 0.0;         // Hz
-  std::uint64_t steps = 0;        // DEM steps timed
-  double wall_seconds = 0.0, cpu_seconds = 0.0;
+  std::vector<TrialPoint> points;  // by frequency: the lowest, the busiest, the highest of the sweep
   std::uint64_t fill_steps = 0;   // of pouring and settling
   double fill_wall_seconds = 0.0, fill_cpu_seconds = 0.0;
-  double wall_per_particle_step() const;
-  double cpu_per_particle_step() const;
+  // Seconds per particle-step at `frequency`: linear between the trial frequencies, constant
+  // beyond them (a calm bed off resonance keeps more contacts than the shaken one at the peak).
+  double wall_per_particle_step(double frequency) const;
+  double cpu_per_particle_step(double frequency) const;
 };
 
 struct RunEstimate {
