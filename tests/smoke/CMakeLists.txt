@@ -46,7 +46,7 @@ endforeach()
 # frequency and a few cycles, the claims table, and the figures where matplotlib is installed.
 add_test(NAME smoke.example.seed_study_script
          COMMAND bash -c "set -e; rm -rf $0; SEED_STUDY_QUIET=1 PDAMP=$1 bash $2 $0 --set 'sweep.frequencies=[134.0]' \
-           --set sweep.min_cycles=2 --set sweep.block_cycles=2 --set sweep.max_cycles=4; \
+           --set sweep.min_cycles=2 --set sweep.block_cycles=2 --set sweep.max_cycles=6; \
            grep -q 'Denser particles damp better' $0/claims.md; \
            if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then \
              for f in validation_frf fill_frf density_peak; do test -s $0/figures/$f.png; test -s $0/figures/$f.svg; done; fi"
