@@ -19,15 +19,9 @@
 
 namespace pdamp::study {
 
-// Everything a run (a case on one fill) needs to run its frequency points.
+// A run's fill, poured and settled when a task of the run first needs it.
 struct FrfStudy::Run {
-  StudyCase info;
-  std::uint64_t seed = 0;
-  std::vector<dem::DamperSetup> setups;
-  const coupling::CoupledStructure* structure = nullptr;
-  bool empty = true;  // no particle at all: linear response
-  std::size_t particles = 0;
-  dem::TimeStepReport time_step;
+  const PreparedRun* prepared = nullptr;
   std::once_flag filled;
   std::vector<dem::ParticleBed> beds;  // settled
   std::vector<dem::FillReport> fills;
@@ -35,12 +29,6 @@ struct FrfStudy::Run {
 };
 
 namespace {
-
-double cavity_scale_of(const StudyCase& sc) {
-  for (const auto& [name, v] : sc.values)
-    if (name == "cavity_scale") return v;
-  return 1.0;
-}
 
 // The payload of a refinement slot that was not needed (no point result has this length).
 const std::string kSkippedSlot = "refinement slot not needed";
@@ -94,41 +82,23 @@ void finish_case(CaseResult& cr, const FrfStudyResult& r, double tolerance) {
 
 }  // namespace
 
-FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) : c_(c), options_(options) {
-  // Runs: every case on every fill seed, case-major.
-  const std::vector<StudyCase> study_cases = expand_study(c);
-  const std::vector<std::uint64_t> seeds = fill_seeds(c.run);
-  r_.fill_seeds = seeds.size();
-  r_.parameters = study_parameter_names(c);
-  jobs_ = resolve_jobs(options.jobs, c.run.jobs);
-  nf_ = c.sweep.frequencies.size();
-  continuation_ = c.sweep.mode != config::SweepConfig::Mode::Independent;
-  rule_ = steady_state_rule(c.sweep);
-  const std::size_t slots =
-      c.sweep.refine && !continuation_ ? static_cast<std::size_t>(std::max(0, c.sweep.refine_points)) : 0;
-  ppr_ = nf_ + slots;
+FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options)
+    : FrfStudy(c, options, prepare_frf_study(c)) {}
 
-  // The structure (one per cavity scale: the cavities' placement depends on their size).
-  for (const auto& sc : study_cases)
-    for (std::uint64_t seed : seeds) {
-      auto run = std::make_unique<Run>();
-      run->info = sc;
-      run->seed = seed;
-      Rng rng(seed);
-      for (std::size_t d = 0; d < sc.config.dampers.size(); ++d)
-        run->setups.push_back(dem::make_damper_setup(sc.config.dampers[d], d, rng));
-      dem::require_separate_cavities(run->setups, sc.config.dampers);
-      auto& slot = structures_[cavity_scale_of(sc)];
-      if (!slot)
-        slot = std::make_unique<coupling::CoupledStructure>(coupling::build_coupled_structure(sc.config, run->setups));
-      run->structure = slot.get();
-      for (const auto& s : run->setups) {
-        run->empty = run->empty && s.radii.empty();
-        run->particles += s.radii.size();
-      }
-      runs_.push_back(std::move(run));
-    }
-  const coupling::CoupledStructure& base = *structures_.begin()->second;
+FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options, FrfPreparation preparation)
+    : c_(c), options_(options), prep_(std::move(preparation)) {
+  r_.fill_seeds = prep_.seeds.size();
+  r_.parameters = prep_.parameters;
+  jobs_ = resolve_jobs(options.jobs, c.run.jobs);
+  nf_ = prep_.frequencies.size();
+  ppr_ = prep_.points_per_run();
+  continuation_ = prep_.continuation;
+  rule_ = prep_.rule;
+  for (const auto& pr : prep_.runs) {
+    runs_.push_back(std::make_unique<Run>());
+    runs_.back()->prepared = &pr;
+  }
+  const coupling::CoupledStructure& base = prep_.base_structure();
   r_.reference_structure = &base;
   r_.notes = base.notes;
   if (c.sweep.refine && continuation_)
@@ -148,20 +118,6 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) 
   r_.baseline_peak = exact_peak_metrics([&](double f) { return std::abs(coupling::linear_response(base, f).at(0)); },
                                         fmin, fmax, r_.frequencies_hz);
 
-  // The step of every run (from the empty structure's linear cavity speeds: no fill needed).
-  for (auto& run : runs_) {
-    if (run->empty) continue;
-    double v_cavity = 0.0;
-    for (std::size_t d = 0; d < run->setups.size(); ++d)
-      for (double f : c.sweep.frequencies)
-        v_cavity = std::max(v_cavity, coupling::linear_cavity_speed(*run->structure, d, f) * run->info.amplitude);
-    const double v_max = run->info.config.run.max_impact_speed.value_or(
-        dem::default_impact_speed(run->setups, v_cavity, run->info.config.run.gravity));
-    run->time_step = dem::choose_time_step(run->info.config.run, run->setups, v_max, c.source_file);
-    for (double f : c.sweep.frequencies)  // the structure's step: dem_substeps DEM steps
-      dem::require_steps_per_cycle(run->time_step.dt * run->info.config.run.dem_substeps, f, c.sweep.origin);
-  }
-
   // The recorded point (output.time_history, output.vtk_every): one run, one frequency.
   recording_ = RecordingRequest{c.output.time_history, static_cast<std::uint64_t>(c.output.history_every),
                                 static_cast<std::uint64_t>(c.output.vtk_every), c.output.record_cycles};
@@ -174,7 +130,7 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) 
     for (std::size_t i = 1; i < nf_; ++i)
       if (std::abs(c.sweep.frequencies[i] - target) < std::abs(c.sweep.frequencies[record_point_] - target))
         record_point_ = i;
-    r_.recording_note = runs_[record_run_]->empty
+    r_.recording_note = prep_.runs[record_run_].empty
                             ? fmt::format("output: run {} holds no particles (a linear point): nothing to record; "
                                           "choose another with output.record_run", record_run_)
                             : fmt::format("output: recording run {} at {:.6g} Hz", record_run_,
@@ -183,50 +139,16 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options) 
 
   r_.cases.resize(runs_.size());
   for (std::size_t k = 0; k < runs_.size(); ++k) {
+    const PreparedRun& pr = prep_.runs[k];
     CaseResult& cr = r_.cases[k];
-    cr.info = runs_[k]->info;
-    cr.fill_seed = runs_[k]->seed;
-    cr.seed_index = k % seeds.size();
-    cr.time_step = runs_[k]->time_step;
+    cr.info = pr.info;
+    cr.fill_seed = pr.seed;
+    cr.seed_index = pr.seed_index;
+    cr.time_step = pr.time_step;
     cr.points.assign(ppr_, {});
     runs_[k]->skipped.assign(ppr_, 0);
   }
-
-  // The tasks: one per (run, frequency), or one per run for a continuation sweep; then one per
-  // refinement slot, each after its run's requested points and earlier rounds.
-  std::vector<StudyTask> tasks;
-  for (std::size_t k = 0; k < runs_.size(); ++k) {
-    auto cost = [&](std::size_t i) {
-      if (runs_[k]->empty) return 0.0;
-      return static_cast<double>(expected_point_steps(c.sweep.frequencies[i], runs_[k]->time_step.dt, rule_)) *
-             static_cast<double>(runs_[k]->particles);
-    };
-    const std::size_t first = tasks.size();
-    double mean_cost = 0.0;
-    if (continuation_) {
-      StudyTask t;
-      for (std::size_t i = 0; i < nf_; ++i) {
-        t.points.push_back(k * ppr_ + i);
-        t.cost += cost(i);
-      }
-      tasks.push_back(std::move(t));
-    } else {
-      for (std::size_t i = 0; i < nf_; ++i) {
-        tasks.push_back({{k * ppr_ + i}, cost(i), {}});
-        mean_cost += cost(i) / static_cast<double>(nf_);
-      }
-    }
-    // A slot's frequency is not known yet: it is scheduled at the mean cost of the run's points.
-    std::vector<std::size_t> before;
-    for (std::size_t t = first; t < tasks.size(); ++t) before.push_back(t);
-    for (std::size_t j = 0; j < slots; j += kRefineRoundPoints) {
-      const std::size_t round_first = tasks.size();
-      for (std::size_t s = j; s < std::min(slots, j + kRefineRoundPoints); ++s)
-        tasks.push_back({{k * ppr_ + nf_ + s}, mean_cost, before});
-      for (std::size_t t = round_first; t < tasks.size(); ++t) before.push_back(t);
-    }
-  }
-  set_tasks(std::move(tasks), runs_.size() * ppr_);
+  set_tasks(prep_.study_tasks(), runs_.size() * ppr_);
 }
 
 FrfStudy::SlotPlan FrfStudy::slot_plan(std::size_t k, std::size_t index) const {
@@ -249,7 +171,7 @@ FrfStudy::SlotPlan FrfStudy::slot_plan(std::size_t k, std::size_t index) const {
 FrfStudy::~FrfStudy() = default;
 
 std::string FrfStudy::point_label(std::size_t point) const {
-  const Run& run = *runs_.at(point / ppr_);
+  const PreparedRun& run = prep_.runs.at(point / ppr_);
   const std::size_t i = point % ppr_;
   if (i < nf_) return fmt::format("case {} fill seed {} at {:g} Hz", run.info.index, run.seed, c_.sweep.frequencies[i]);
   const SlotPlan plan = slot_plan(point / ppr_, i);
@@ -259,14 +181,8 @@ std::string FrfStudy::point_label(std::size_t point) const {
                                       : std::string(" (not needed)"));
 }
 
-std::string FrfStudy::run_identity(const Run& run) const {
-  std::string s = fmt::format("case {} seed {} amplitude {:016x}", run.info.index, run.seed,
-                              std::bit_cast<std::uint64_t>(run.info.amplitude));
-  return s;
-}
-
 std::string FrfStudy::point_identity(std::size_t point) const {
-  const Run& run = *runs_.at(point / ppr_);
+  const PreparedRun& run = prep_.runs.at(point / ppr_);
   const std::size_t i = point % ppr_;
   // A refinement slot is what its plan makes it: its frequency, or not needed; before its run's
   // earlier rounds are in, it matches no record.
@@ -280,36 +196,30 @@ std::string FrfStudy::point_identity(std::size_t point) const {
                             : plan.frequency ? fmt::format("{:016x}", std::bit_cast<std::uint64_t>(*plan.frequency))
                                              : std::string("not needed"));
   }
-  std::string s = fmt::format("{} frequency {} dt {:016x} particles {}", run_identity(run), frequency,
+  std::string s = fmt::format("case {} seed {} amplitude {:016x} frequency {} dt {:016x} particles {}",
+                              run.info.index, run.seed, std::bit_cast<std::uint64_t>(run.info.amplitude), frequency,
                               std::bit_cast<std::uint64_t>(run.time_step.dt), run.particles);
   for (const auto& [name, v] : run.info.values) s += fmt::format(" {} {:016x}", name, std::bit_cast<std::uint64_t>(v));
   return s;
 }
 
-std::uint64_t FrfStudy::task_steps(std::size_t task) const {
-  std::uint64_t n = 0;
-  for (std::size_t p : tasks().at(task).points) {
-    const Run& run = *runs_[p / ppr_];
-    // A refinement slot counts when it runs (its frequency is not known in advance).
-    if (!run.empty && p % ppr_ < nf_) n += expected_point_steps(c_.sweep.frequencies[p % ppr_], run.time_step.dt, rule_);
-  }
-  return n;
-}
+std::uint64_t FrfStudy::task_steps(std::size_t task) const { return prep_.tasks.at(task).steps; }
 
 void FrfStudy::prepare(std::size_t k) {
-  Run& run = *runs_[k];
-  std::call_once(run.filled, [&] {
+  Run& state = *runs_[k];
+  const PreparedRun& run = *state.prepared;
+  std::call_once(state.filled, [&] {
     if (run.empty) return;
     const config::RunConfig& rc = run.info.config.run;
     Rng rng(run.seed + 1);
     for (const auto& s : run.setups) {
       dem::ParticleBed bed = dem::make_bed(s, rc.gravity);
-      dem::SettleSettings settle{run.time_step.dt, rc.settle_time_limit, rc.settle_kinetic_tolerance, {}};
+      dem::SettleSettings settle{run.settle.dt, run.settle.time_limit, run.settle.kinetic_tolerance, {}};
       if (!options_.quiet)  // status lines of long fills
         settle.report = [](const std::string& line) { std::fprintf(stderr, "pdamp: filling %s\n", line.c_str()); };
-      run.fills.push_back(dem::fill_cavity(bed, s.radii, s.density, s.fill, settle, rng,
-                                           fmt::format("{}: {}.particles (case {})", c_.source_file, s.name, k)));
-      run.beds.push_back(std::move(bed));
+      state.fills.push_back(dem::fill_cavity(bed, s.radii, s.density, s.fill, settle, rng,
+                                             fmt::format("{}: {}.particles (case {})", c_.source_file, s.name, k)));
+      state.beds.push_back(std::move(bed));
     }
   });
 }
@@ -317,7 +227,8 @@ void FrfStudy::prepare(std::size_t k) {
 void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
   const std::vector<std::size_t>& points = tasks().at(task).points;
   const std::size_t k = points.front() / ppr_;
-  Run& run = *runs_[k];
+  Run& state = *runs_[k];
+  const PreparedRun& run = *state.prepared;
   // The frequency of each point: requested, or planned from the run's earlier rounds (which the
   // schedulers finish first).
   std::vector<double> frequency;
@@ -340,12 +251,13 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
       context.done(points[j], encode_point(linear_frequency_point(*run.structure, frequency[j], run.info.amplitude)));
     return;
   }
-  coupling::CoupledSystem system(*run.structure, run.beds, run.setups);
+  coupling::CoupledSystem system(*run.structure, state.beds, run.setups);
   for (std::size_t j = 0; j < points.size(); ++j) {
     const double f = frequency[j];
     // A point that needs more blocks than expected extends the total as it goes (honest ETA); a
     // refinement slot was not in the total (task_steps): all its steps extend it.
-    const std::uint64_t budget = points[j] % ppr_ < nf_ ? expected_point_steps(f, run.time_step.dt, rule_) : 0;
+    const std::uint64_t budget =
+        points[j] % ppr_ < nf_ ? expected_point_steps(f, run.time_step.dt, prep_.substeps, rule_) : 0;
     std::uint64_t used = 0;
     auto on_steps = [&](std::uint64_t n) {
       if (used + n > budget) context.add_total(used + n - std::max(used, budget));
