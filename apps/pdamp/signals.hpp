@@ -1,9 +1,11 @@
 #pragma once
 // SIGINT and SIGTERM during a run: the first one sets a flag (the only thing the handler does);
-// the study sees it, abandons the points in progress at their next cycle, the finished points
-// are already in the folder's journal, and the program exits non-zero saying how to resume.
-// The handler is installed with SA_RESETHAND, so a second signal takes its default action and
-// stops the program at once; result files are written atomically, so none is ever half-written.
+// the study sees it at the end of the current drive cycle of every point in progress, which then
+// writes a checkpoint (when the run keeps checkpoints, run.checkpoint_cycles/minutes) and stops;
+// the finished points are already in the folder's journal, and the program exits non-zero saying
+// how to resume. The handler is installed with SA_RESETHAND, so a second signal takes its default
+// action and stops the program at once; result and checkpoint files are written atomically
+// (a temporary file renamed when complete), so none is ever half-written.
 #include <atomic>
 
 namespace pdamp::cli {

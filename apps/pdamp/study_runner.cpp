@@ -9,12 +9,15 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "pdamp/core/error.hpp"
 #include "pdamp/core/progress.hpp"
 #include "pdamp/io/atomic_file.hpp"
+#include "pdamp/io/point_checkpoint.hpp"
 #include "pdamp/io/point_journal.hpp"
 #include "pdamp/io/result_folder.hpp"
 #include "pdamp/io/study_output.hpp"
@@ -150,6 +153,29 @@ int run_in_folder(const config::CaseConfig& c, StudyDriver& driver, const RunOpt
     todo_points += s.tasks()[t].points.size();
     todo_steps += s.task_steps(t);
   }
+  // Checkpoints: a finished point's are stale (removed); a point still to do continues from its
+  // newest valid one (a file that must not be used stops the run here, before any work).
+  io::PointCheckpoints checkpoints(folder, hash);
+  std::mutex checkpoint_mutex;  // guards `resume_states`, `stopped_with_checkpoint` and the log lines
+  std::map<std::size_t, std::string> resume_states;
+  std::set<std::size_t> stopped_with_checkpoint;
+  {
+    std::set<std::size_t> in_scope;
+    for (std::size_t t : todo) in_scope.insert(s.tasks()[t].points.begin(), s.tasks()[t].points.end());
+    for (std::size_t p : checkpoints.points()) {
+      if (p < s.point_count() && s.has(p)) {
+        checkpoints.remove(p);
+        continue;
+      }
+      if (!in_scope.count(p)) continue;  // another shard's, or not a point of this study
+      auto found = checkpoints.newest(p, s.point_identity(p));
+      if (!found) continue;
+      if (!found->note.empty()) notes.push_back("note: " + found->note);
+      notes.push_back(fmt::format("point {} ({}) continues from its checkpoint at cycle {} ({})", p,
+                                  s.point_label(p), found->cycles, found->file.filename().string()));
+      resume_states[p] = std::move(found->state);
+    }
+  }
   io::ManifestInfo m;
   m.status = "running";
   m.points_total = s.point_count();
@@ -181,6 +207,7 @@ int run_in_folder(const config::CaseConfig& c, StudyDriver& driver, const RunOpt
   const study::PointStudy& cs = s;
   auto on_point = [&](std::size_t point, const std::string& payload) {
     journal.write({point, hash, cs.point_identity(point), payload}, kCodec);
+    checkpoints.remove(point);  // after the record: a kill in between leaves the point resumable
     ++finished_now;
     if (o.verbose) {
       fmt::print("finished point {} ({}), {} of {} to run\n", point, cs.point_label(point), finished_now, todo_points);
@@ -200,6 +227,23 @@ int run_in_folder(const config::CaseConfig& c, StudyDriver& driver, const RunOpt
         return todo[next++];
       };
       hooks.on_point = on_point;
+      hooks.on_checkpoint = [&](std::size_t point, std::uint64_t cycles, const std::string& state) {
+        checkpoints.write(point, cs.point_identity(point), cycles, state);
+        std::lock_guard lock(checkpoint_mutex);
+        if (stop.load() != 0) stopped_with_checkpoint.insert(point);
+        if (o.verbose) {
+          fmt::print("checkpoint of point {} at cycle {}\n", point, cycles);
+          std::fflush(stdout);
+        }
+      };
+      hooks.resume_state = [&](std::size_t point) {
+        std::lock_guard lock(checkpoint_mutex);
+        const auto it = resume_states.find(point);
+        if (it == resume_states.end()) return std::string();
+        std::string state = std::move(it->second);
+        resume_states.erase(it);
+        return state;
+      };
       hooks.stop = &stop;
       hooks.progress = &progress;
       s.run(driver.jobs(), hooks);
@@ -223,10 +267,14 @@ int run_in_folder(const config::CaseConfig& c, StudyDriver& driver, const RunOpt
     m.status = "stopped";
     io::write_run_start(c, m, manifest_name);
     const int sig = stop.load();
+    const std::size_t saved = stopped_with_checkpoint.size();
     fmt::print(stderr,
-               "pdamp: stopped by {}: {} of {} points finished and kept in {}/points (the points in progress are "
-               "computed again); to resume, run the same command again{}\n",
+               "pdamp: stopped by {}: {} of {} points finished and kept in {}/points{}; to resume, run the same "
+               "command again{}\n",
                signal_name(sig), s.points_done(), s.point_count(), folder.string(),
+               saved > 0 ? fmt::format(", {} point(s) in progress checkpointed there at the end of their current "
+                                       "cycle (they continue from it, the others are computed again)", saved)
+                         : std::string(" (the points in progress are computed again)"),
                o.command_line.empty() ? "" : ": " + o.command_line);
     return 128 + (sig > 0 ? sig : SIGINT);
   }

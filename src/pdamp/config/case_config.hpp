@@ -241,6 +241,9 @@ struct RunConfig {
   std::string output = "results";
   int jobs = 0;  // 0 = all cores
   int dem_substeps = 1;  // DEM steps per structure step (coupled runs)
+  std::uint64_t checkpoint_cycles = 0;  // a point in progress checkpoints every this many cycles (0: not by count)
+  double checkpoint_minutes = 10.0;     // and every this many minutes of wall time (0: not by time)
+  bool checkpoints() const { return checkpoint_cycles > 0 || checkpoint_minutes > 0.0; }
 };
 
 struct OutputConfig {

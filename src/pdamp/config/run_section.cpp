@@ -41,6 +41,17 @@ constexpr KeySpec kRunKeys[] = {
             "between its steps); 1 = exchange at every DEM step."},
     {.path = "run.jobs", .type = ValueType::Integer, .unit = "1", .default_toml = "0", .min = 0, .max = 4096,
      .doc = "Worker threads for independent sweep points (0 = all cores); `--jobs` overrides."},
+    {.path = "run.checkpoint_cycles", .type = ValueType::Integer, .unit = "1", .default_toml = "0", .min = 0,
+     .max = 1.0e9,
+     .doc = "Finite-element runs: a point in progress writes a checkpoint (its full state, "
+            "<output>/points/p<index>.ckpt.a and .b alternating) at every multiple of this many drive cycles; "
+            "0 = not by count. A rerun continues the point from its newest checkpoint, bitwise as if never "
+            "stopped. Neither this nor checkpoint_minutes changes the results."},
+    {.path = "run.checkpoint_minutes", .type = ValueType::Real, .unit = "min", .default_toml = "10.0", .min = 0.0,
+     .max = 1.0e6,
+     .doc = "Finite-element runs: a point in progress also writes a checkpoint once this much wall time has "
+            "passed since its last one (checked once per drive cycle); 0 = not by time. With both 0 no "
+            "checkpoint is written (a stopped or killed point then starts again from its beginning)."},
 };
 
 constexpr KeySpec kOutputKeys[] = {
@@ -96,6 +107,8 @@ RunConfig read_run(const Section& root) {
   if (out.output.empty()) r.fail("output", "must not be empty");
   out.jobs = static_cast<int>(r.integer("jobs"));
   out.dem_substeps = static_cast<int>(r.integer("dem_substeps"));
+  out.checkpoint_cycles = static_cast<std::uint64_t>(r.integer("checkpoint_cycles"));
+  out.checkpoint_minutes = r.real("checkpoint_minutes");
   return out;
 }
 

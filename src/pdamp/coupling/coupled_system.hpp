@@ -31,6 +31,8 @@
 
 #include <vector>
 
+#include "pdamp/core/state_bytes.hpp"
+
 #include "pdamp/coupling/coupled_structure.hpp"
 #include "pdamp/dem/particle_bed.hpp"
 #include "pdamp/fem/modal_integrator.hpp"
@@ -95,6 +97,16 @@ class CoupledSystem {
   dem::RigidPose cavity_pose(std::size_t c) const { return pose_at(c, q_, qdot_, time_); }
   const CoupledStructure& structure() const { return structure_; }
   bool has_particles() const;
+
+  // The system's state at the end of a step, for a checkpoint (coupled_system_state.cpp): the
+  // modal state q, q', q'' and the particles' load of the last step (the next half kick reads
+  // it), the clock t (the drive's and the cavities' phase), the structure's ledger, the reference
+  // dashpots' forces, and every bed's state (particle_bed.hpp). What set_drive() derives (the
+  // drive, the flow's coefficients, the steps) is not part of it. Import into a system of the same
+  // structure and beds after the same set_drive() (a point continued mid-way), or before it (a
+  // continuation sweep's next point); throws pdamp::Error on a state of another layout or size.
+  void export_state(StateWriter& w) const;
+  void import_state(StateReader& r);
 
  private:
   double drive(double t) const;

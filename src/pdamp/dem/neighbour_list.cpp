@@ -136,4 +136,38 @@ void NeighbourList::rebuild(const std::vector<Vec3>& x, const std::vector<double
   marks_.swap(new_marks_);
 }
 
+void NeighbourList::export_state(StateWriter& w) const {
+  w.tag("neighbour list");
+  w.f64(skin_);
+  w.flag(valid_);
+  w.u64(builds_);
+  w.vec3s(reference_);
+  w.u32s(offsets_);
+  w.u32s(neighbours_);
+  w.u64(histories_.size());
+  for (const ContactHistory& h : histories_) w.vec3(h.tangential_displacement);
+  w.bytes(marks_);
+}
+
+void NeighbourList::import_state(StateReader& r) {
+  r.tag("neighbour list");
+  skin_ = r.f64();
+  valid_ = r.flag();
+  builds_ = r.u64();
+  reference_ = r.vec3s();
+  offsets_ = r.u32s();
+  neighbours_ = r.u32s();
+  r.count(neighbours_.size(), "neighbour histories");
+  histories_.resize(neighbours_.size());
+  for (ContactHistory& h : histories_) h.tangential_displacement = r.vec3();
+  marks_ = r.bytes();
+  const bool rows_ok = offsets_.empty() ? neighbours_.empty()
+                                        : offsets_.front() == 0 && offsets_.back() == neighbours_.size() &&
+                                              std::is_sorted(offsets_.begin(), offsets_.end());
+  if (!rows_ok || marks_.size() != neighbours_.size() || (!offsets_.empty() && reference_.size() + 1 != offsets_.size()))
+    throw Error("state: neighbour list rows inconsistent");
+  for (std::uint32_t j : neighbours_)
+    if (j >= rows()) throw Error("state: neighbour list names a sphere out of range");
+}
+
 }  // namespace pdamp::dem

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "pdamp/core/state_bytes.hpp"
 #include "pdamp/core/vec3.hpp"
 #include "pdamp/dem/contact_law.hpp"
 
@@ -51,6 +52,13 @@ class NeighbourList {
   std::vector<std::uint8_t>& history_marks() { return marks_; }
   std::size_t pair_count() const { return neighbours_.size(); }
   std::uint64_t build_count() const { return builds_; }
+
+  // The list as it stands (skin, reference positions, rows, histories, marks, build count), for a
+  // checkpoint: the listed pairs and their order decide how the contact batches group their sums,
+  // so a continued run needs the very list, not a rebuild. Import throws pdamp::Error on a state
+  // of another layout.
+  void export_state(StateWriter& w) const;
+  void import_state(StateReader& r);
 
  private:
   double skin_;

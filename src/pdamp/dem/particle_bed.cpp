@@ -26,23 +26,10 @@ ParticleBed::ParticleBed(CavityGeometry geometry, const RigidPose& pose, BedCont
 void ParticleBed::prepare(const RigidPose& pose, [[maybe_unused]] double dt) {
   pose_ = pose;
   const std::size_t n = particles_.size();
-  r_min_ = n ? *std::min_element(particles_.radius.begin(), particles_.radius.end()) : 0.0;
+  derive_particle_constants();
   // Skin: a fifth of the smallest radius keeps rebuilds rare at typical speeds while the list
   // stays short (about 1.6 candidate pairs per contact in a settled bed).
   neighbours_.set_skin(0.2 * r_min_);
-  // Equal spheres (the usual bed): R*, m* shared by all pairs, computed once.
-  const auto& r = particles_.radius;
-  const auto& m = particles_.mass;
-  equal_spheres_ = n > 0 && std::all_of(r.begin(), r.end(), [&](double ri) { return ri == r[0]; }) &&
-                   std::all_of(m.begin(), m.end(), [&](double mi) { return mi == m[0]; });
-  if (equal_spheres_) uniform_pairs_ = {r[0] * r[0] / (r[0] + r[0]), m[0] * m[0] / (m[0] + m[0]), r[0]};
-  // 1/m and 1/I for the kicks (multiplications in the step instead of divisions).
-  inverse_mass_.resize(n);
-  inverse_inertia_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    inverse_mass_[i] = 1.0 / particles_.mass[i];
-    inverse_inertia_[i] = 1.0 / particles_.inertia[i];
-  }
   neighbours_.rebuild(particles_.position, particles_.radius);
   // Wall-contact histories survive a re-preparation (a new drive point starting from the settled
   // bed keeps its wall friction state); they are created when the particle set changes size.
@@ -58,6 +45,25 @@ void ParticleBed::prepare(const RigidPose& pose, [[maybe_unused]] double dt) {
   // again (each new drive point from the settled bed) leaves its state as it was, but for a spring
   // that the forces seen now cap (its slip is booked). `dt` is not needed for that.
   contact_forces(0.0);
+}
+
+// r_min, whether all spheres are equal (then R*, m* shared), 1/m and 1/I.
+void ParticleBed::derive_particle_constants() {
+  const std::size_t n = particles_.size();
+  r_min_ = n ? *std::min_element(particles_.radius.begin(), particles_.radius.end()) : 0.0;
+  // Equal spheres (the usual bed): R*, m* shared by all pairs, computed once.
+  const auto& r = particles_.radius;
+  const auto& m = particles_.mass;
+  equal_spheres_ = n > 0 && std::all_of(r.begin(), r.end(), [&](double ri) { return ri == r[0]; }) &&
+                   std::all_of(m.begin(), m.end(), [&](double mi) { return mi == m[0]; });
+  if (equal_spheres_) uniform_pairs_ = {r[0] * r[0] / (r[0] + r[0]), m[0] * m[0] / (m[0] + m[0]), r[0]};
+  // 1/m and 1/I for the kicks (multiplications in the step instead of divisions).
+  inverse_mass_.resize(n);
+  inverse_inertia_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    inverse_mass_[i] = 1.0 / particles_.mass[i];
+    inverse_inertia_[i] = 1.0 / particles_.inertia[i];
+  }
 }
 
 // Inside the cavity (a non-finite position is not: it fails every comparison of contains()).

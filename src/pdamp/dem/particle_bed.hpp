@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "pdamp/core/error.hpp"
+#include "pdamp/core/state_bytes.hpp"
 #include "pdamp/core/vec3.hpp"
 #include "pdamp/dem/cavity.hpp"
 #include "pdamp/dem/contact_law.hpp"
@@ -89,7 +90,19 @@ class ParticleBed {
   double max_overlap_ratio() const { return max_overlap_ratio_; }  // max delta / R_min this step
   const NeighbourList& neighbours() const { return neighbours_; }
 
+  // The bed's state between two steps, for a checkpoint (particle_bed_state.cpp): the cavity
+  // pose, every particle field, the neighbour list with its pair histories, the wall histories,
+  // the ledger and the step records. What a step overwrites before reading (the predicted
+  // velocities, the near-wall marks, the batches' scratch) is not part of it; the constants
+  // derived from the particles (1/m, 1/I, R*, m*) are derived again on import by the same
+  // arithmetic as prepare(). import_state() takes the state into a bed of the same cavity and
+  // particle count (throws pdamp::Error otherwise, or on a state of another layout); the bed then
+  // steps on exactly as the exported one would have, without prepare().
+  void export_state(StateWriter& w) const;
+  void import_state(StateReader& r);
+
  private:
+  void derive_particle_constants();
   struct Advance {
     std::size_t lost;  // the first sphere outside the cavity, or the particle count
     bool moved;        // a sphere moved past the neighbour list's limit

@@ -53,13 +53,15 @@ std::string host_name() {
 }  // namespace
 
 std::string results_hash(const config::CaseConfig& c) {
-  // Drop the keys that only say where and how fast: [run] output and jobs, [output] plot.
+  // Drop the keys that only say where and how fast: [run] output, jobs and the checkpoint
+  // intervals, [output] plot.
   std::istringstream in(c.resolved_toml);
   std::string line, section, kept;
   while (std::getline(in, line)) {
     if (!line.empty() && line[0] == '[') section = line;
     const std::string key = line.substr(0, line.find(" = "));
-    const bool drop = (section == "[run]" && (key == "output" || key == "jobs")) ||
+    const bool drop = (section == "[run]" && (key == "output" || key == "jobs" || key == "checkpoint_cycles" ||
+                                                  key == "checkpoint_minutes")) ||
                       (section == "[output]" && key == "plot") || (!line.empty() && line[0] == '#');
     if (!drop) kept += line + "\n";
   }

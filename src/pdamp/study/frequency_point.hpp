@@ -33,6 +33,8 @@
 //                      (a rigid mass m gives F = m omega^2 X; a dashpot c gives F = -i omega c X).
 #include <cstdint>
 #include <functional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "pdamp/config/case_config.hpp"
@@ -93,15 +95,38 @@ struct FrequencyPointResult {
   DampingFigures damping;
 };
 
+// Checkpoints of a point in progress. At every cycle boundary (warm-up and measuring cycles
+// alike) the point asks `due(cycles run)`; when it answers true, `save` receives the point's
+// state as bytes: the loop's (structure steps run, the measuring block under way with its
+// harmonic sums, damping probe and energy snapshot, the amplitudes of the blocks so far, the
+// previous block's figure) and the system's (coupled_system.hpp). A point given such a state
+// back in `resume` (same system, frequency, amplitude, step and rule) continues from that cycle
+// and returns bitwise the result of a run never interrupted. Taking a checkpoint only reads the
+// state (the computation is not perturbed). A state from point_start_state() resumes a
+// continuation sweep's next point from the end of the last finished one. The point uses no random
+// numbers (the fill's are drawn before any point), so no generator state is carried.
+struct PointCheckpointing {
+  std::function<bool(std::uint64_t cycles)> due;
+  std::function<void(std::uint64_t cycles, std::string state)> save;
+  std::string_view resume;  // empty: start the point
+};
+
+// The state a continuation sweep's next point starts from (the system as the last point left it,
+// no cycle run yet), as bytes for PointCheckpointing::resume.
+std::string point_start_state(const coupling::CoupledSystem& system, double frequency);
+
 // Runs the system at `frequency` until steady (see above). `start_linear`: start from the linear
 // steady state with the bed carried along (an independent point); otherwise continue from the
 // current state. `on_steps` is told of progress.
 // With `substeps` > 1 the structure takes steps of substeps DEM steps (sub-cycling); `steps` and
 // progress count DEM steps.
+// `checkpoints` (may be null): see PointCheckpointing; a resumed state of another frequency,
+// response count or layout throws pdamp::Error.
 FrequencyPointResult run_frequency_point(coupling::CoupledSystem& system, double frequency, double amplitude,
                                          double dem_dt, const SteadyStateRule& rule, bool start_linear,
                                          const std::function<void(std::uint64_t)>& on_steps = {},
-                                         int substeps = 1, PointRecorder* recorder = nullptr);
+                                         int substeps = 1, PointRecorder* recorder = nullptr,
+                                         const PointCheckpointing* checkpoints = nullptr);
 
 // The same point from the linear response of the structure alone (no particles).
 FrequencyPointResult linear_frequency_point(const coupling::CoupledStructure& s, double frequency, double amplitude);

@@ -241,7 +241,18 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
     return;
   }
   coupling::CoupledSystem system(*run.structure, run.beds, run.setups);
-  for (std::size_t j = 0; j < points.size(); ++j) {
+  const bool checkpoints = context.checkpoint && c_.run.checkpoints();
+  // Where the task resumes: a continuation branch at its first unfinished point, from that point's
+  // newest checkpoint (one under way, or the state the last finished point left); without one it
+  // runs again from its first point (the finished ones give the same bytes again).
+  std::size_t first = 0;
+  std::string resume;
+  if (checkpoints && context.resume) {
+    while (first < points.size() && has(points[first])) ++first;
+    if (first < points.size()) resume = context.resume(points[first]);
+    if (resume.empty()) first = 0;
+  }
+  for (std::size_t j = first; j < points.size(); ++j) {
     const double f = c_.sweep.frequencies[points[j] % nf_];
     // A point that needs more blocks than expected extends the total as it goes (honest ETA).
     const std::uint64_t budget = expected_point_steps(f, run.time_step.dt, rule_);
@@ -257,9 +268,21 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
           static_cast<std::uint64_t>(std::ceil(1.0 / (f * run.time_step.dt * c_.run.dem_substeps) - 1e-9));
       recorder.emplace(recording_, f, spc);
     }
+    // Checkpoints of this point (not of the recorded one, whose recording lives in memory only).
+    CheckpointSchedule schedule(c_.run.checkpoint_cycles, c_.run.checkpoint_minutes, context.stopping);
+    PointCheckpointing cp;
+    if (checkpoints && !recorder) {
+      cp.due = [&](std::uint64_t cycles) { return schedule.due(cycles); };
+      cp.save = [&](std::uint64_t cycles, std::string state) {
+        context.checkpoint(points[j], cycles, state);
+        schedule.taken();
+      };
+    }
+    if (j == first) cp.resume = resume;
     const FrequencyPointResult result =
         run_frequency_point(system, f, run.info.amplitude, run.time_step.dt, rule_, !continuation_ || j == 0,
-                            on_steps, c_.run.dem_substeps, recorder ? &*recorder : nullptr);
+                            on_steps, c_.run.dem_substeps, recorder ? &*recorder : nullptr, &cp);
+    if (j == first) resume = {};
     if (recorder) {
       PointRecording rec = recorder->take();
       rec.run = k;
@@ -268,6 +291,10 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
       std::lock_guard lock(recording_mutex_);
       r_.recording = std::move(rec);
     }
+    // A continuation branch's next point starts from the state this one leaves: stored before
+    // this point is recorded as finished, so that a kill between the two loses nothing.
+    if (checkpoints && j + 1 < points.size())
+      context.checkpoint(points[j + 1], 0, point_start_state(system, c_.sweep.frequencies[points[j + 1] % nf_]));
     context.done(points[j], encode_point(result));
   }
 }

@@ -32,6 +32,18 @@ class HarmonicAccumulator {
   double rms() const { return n_ ? std::sqrt(sum_sq_ / static_cast<double>(n_)) : 0.0; }
   double peak() const { return peak_; }
 
+  // The running sums, for a checkpoint of a point in progress: an accumulator given back its
+  // sums (and the same frequency) continues exactly as the one they were taken from.
+  struct Sums {
+    double sum_sin = 0.0, sum_cos = 0.0, sum = 0.0, sum_sq = 0.0, peak = 0.0;
+    std::uint64_t n = 0;
+  };
+  Sums sums() const { return {sum_sin_, sum_cos_, sum_, sum_sq_, peak_, n_}; }
+  void set_sums(const Sums& s) {
+    sum_sin_ = s.sum_sin, sum_cos_ = s.sum_cos, sum_ = s.sum, sum_sq_ = s.sum_sq, peak_ = s.peak;
+    n_ = s.n;
+  }
+
  private:
   double omega_;
   double sum_sin_ = 0.0, sum_cos_ = 0.0, sum_ = 0.0, sum_sq_ = 0.0, peak_ = 0.0;

@@ -1,6 +1,7 @@
 #include "pdamp/study/point_study.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <exception>
 #include <mutex>
 #include <numeric>
@@ -60,6 +61,11 @@ bool PointStudy::run(int jobs, const TaskHooks& hooks) {
         context.add_total = [&](std::uint64_t n) {
           if (hooks.progress != nullptr) hooks.progress->add_total(n);
         };
+        if (hooks.on_checkpoint) {
+          context.checkpoint = hooks.on_checkpoint;
+          if (hooks.resume_state) context.resume = hooks.resume_state;
+        }
+        context.stopping = stop_requested;
         run_task(*t, context);
       } catch (const PointInterrupted&) {
         std::lock_guard lock(mutex);
@@ -79,6 +85,23 @@ bool PointStudy::run(int jobs, const TaskHooks& hooks) {
   if (failure) std::rethrow_exception(failure);
   return !stopped && !stop_requested();
 }
+
+namespace {
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+CheckpointSchedule::CheckpointSchedule(std::uint64_t cycles, double minutes, std::function<bool()> stopping)
+    : cycles_(cycles), seconds_(60.0 * minutes), stopping_(std::move(stopping)), last_(now_seconds()) {}
+
+bool CheckpointSchedule::due(std::uint64_t cycles_run) {
+  if (stopping_ && stopping_()) return true;
+  if (cycles_ > 0 && cycles_run % cycles_ == 0) return true;
+  return seconds_ > 0.0 && now_seconds() - last_ >= seconds_;
+}
+
+void CheckpointSchedule::taken() { last_ = now_seconds(); }
 
 std::vector<std::size_t> longest_first(const std::vector<StudyTask>& tasks) {
   std::vector<std::size_t> order(tasks.size());

@@ -41,6 +41,29 @@ struct TaskHooks {
   // the points in progress.
   const std::atomic<int>* stop = nullptr;  // non-zero: stop (the signal number, from the program)
   Progress* progress = nullptr;  // told of steps done; may be null
+  // Checkpoints of the points in progress (none when on_checkpoint is null): a point's state as
+  // bytes at a cycle boundary (frequency_point.hpp, PointCheckpointing), handed out by the worker
+  // running it, for different points from several workers at once. `resume_state(point)`: the
+  // newest stored state of a point not finished yet, or an empty string (may be null).
+  std::function<void(std::size_t point, std::uint64_t cycles, const std::string& state)> on_checkpoint;
+  std::function<std::string(std::size_t point)> resume_state;
+};
+
+// When a point in progress takes a checkpoint: at every multiple of `cycles` cycles of the point
+// (0: not by count), once `minutes` of wall time have passed since its last checkpoint (or since
+// it started or resumed in this process; 0: not by time), and at the first cycle boundary after a
+// stop is requested (`stopping`). The wall clock is read once per cycle, never per step.
+class CheckpointSchedule {
+ public:
+  CheckpointSchedule(std::uint64_t cycles, double minutes, std::function<bool()> stopping);
+  bool due(std::uint64_t cycles_run);
+  void taken();  // a checkpoint was written now
+
+ private:
+  std::uint64_t cycles_;
+  double seconds_;
+  std::function<bool()> stopping_;
+  double last_ = 0.0;  // steady-clock seconds
 };
 
 class PointStudy {
@@ -75,10 +98,17 @@ class PointStudy {
   // What a running task reports to: `done(point, payload)` for each point as it finishes,
   // `on_steps(n)` for progress (it throws PointInterrupted when a stop is requested), and
   // `add_total(n)` when a point needs more steps than task_steps() expected (an honest ETA).
+  // `checkpoint(point, cycles, state)` stores a point's state and `resume(point)` gives the
+  // newest one back (empty: none); both are null when the run keeps no checkpoints. `stopping()`
+  // is true once a stop is requested (the next cycle boundary takes a checkpoint, then on_steps
+  // throws).
   struct TaskContext {
     std::function<void(std::size_t, std::string)> done;
     std::function<void(std::uint64_t)> on_steps;
     std::function<void(std::uint64_t)> add_total;
+    std::function<void(std::size_t, std::uint64_t, const std::string&)> checkpoint;
+    std::function<std::string(std::size_t)> resume;
+    std::function<bool()> stopping;
   };
   virtual void run_task(std::size_t task, const TaskContext& context) = 0;
   virtual void store(std::size_t point, std::string_view payload) = 0;
