@@ -162,6 +162,7 @@ int run_in_folder(const config::CaseConfig& c, StudyDriver& driver, const RunOpt
   {
     std::set<std::size_t> in_scope;
     for (std::size_t t : todo) in_scope.insert(s.tasks()[t].points.begin(), s.tasks()[t].points.end());
+    checkpoints.remove_leftovers(std::vector<std::size_t>(in_scope.begin(), in_scope.end()));
     for (std::size_t p : checkpoints.points()) {
       if (p < s.point_count() && s.has(p)) {
         checkpoints.remove(p);

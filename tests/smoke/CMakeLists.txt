@@ -113,6 +113,15 @@ add_test(NAME smoke.resume_after_kill_continuation
          COMMAND bash ${resume}/resume_after_kill.sh $<TARGET_FILE:pdamp_cli>
                  ${CMAKE_CURRENT_BINARY_DIR}/resume_after_kill_up up)
 set_tests_properties(smoke.resume_after_kill_continuation PROPERTIES LABELS smoke TIMEOUT 300 RUN_SERIAL TRUE)
+# The same with checkpoints every 2 cycles: points in progress continue from their newest
+# checkpoint (a continuation branch from its last finished frequency's state), a damaged
+# checkpoint is refused.
+foreach(mode independent up)
+  add_test(NAME smoke.resume_after_kill_checkpoints_${mode}
+           COMMAND bash ${resume}/resume_after_kill.sh $<TARGET_FILE:pdamp_cli>
+                   ${CMAKE_CURRENT_BINARY_DIR}/resume_after_kill_checkpoints_${mode} ${mode} 3 2)
+  set_tests_properties(smoke.resume_after_kill_checkpoints_${mode} PROPERTIES LABELS smoke TIMEOUT 300 RUN_SERIAL TRUE)
+endforeach()
 if(TARGET MPI::MPI_CXX)
   add_test(NAME smoke.mpi_run COMMAND bash ${resume}/mpi_run.sh $<TARGET_FILE:pdamp_cli>
                                       ${CMAKE_CURRENT_BINARY_DIR}/mpi_run)

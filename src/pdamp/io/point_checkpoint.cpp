@@ -226,4 +226,19 @@ std::vector<std::size_t> PointCheckpoints::points() const {
   return out;
 }
 
+void PointCheckpoints::remove_leftovers(const std::vector<std::size_t>& points) const {
+  std::error_code ec;
+  if (points.empty() || !fs::is_directory(dir_, ec)) return;
+  std::vector<fs::path> doomed;
+  for (const auto& e : fs::directory_iterator(dir_, ec)) {
+    const std::string n = e.path().filename().string();
+    // p<8 digits>.ckpt.a.tmp.<pid> or .b.tmp.<pid>
+    if (n.size() < 21 || n[0] != 'p' || n.compare(9, 6, ".ckpt.") != 0 || n.compare(16, 5, ".tmp.") != 0) continue;
+    std::uint64_t index = 0;
+    if (!to_u64(std::string_view(n).substr(1, 8), index)) continue;
+    if (std::binary_search(points.begin(), points.end(), static_cast<std::size_t>(index))) doomed.push_back(e.path());
+  }
+  for (const auto& f : doomed) fs::remove(f, ec);
+}
+
 }  // namespace pdamp::io

@@ -65,6 +65,9 @@ class PointCheckpoints {
   void remove(std::size_t point);
   // The points that have a checkpoint file.
   std::vector<std::size_t> points() const;
+  // Removes the temporary files that a write killed half-way left for these points (never read:
+  // a checkpoint is renamed into place only when complete). Only for points no live run computes.
+  void remove_leftovers(const std::vector<std::size_t>& points) const;
   std::filesystem::path file(std::size_t point, int slot) const;  // slot 0: .a, 1: .b
 
  private:
