@@ -168,7 +168,9 @@ int run_in_folder(const config::CaseConfig& c, StudyDriver& driver, const RunOpt
         checkpoints.remove(p);
         continue;
       }
-      if (!in_scope.count(p)) continue;  // another shard's, or not a point of this study
+      // Another shard's, not a point of this study, or an MPI job's (its worker ranks keep no
+      // checkpoints: their points in progress run again from their start).
+      if (!in_scope.count(p) || ranks > 1) continue;
       auto found = checkpoints.newest(p, s.point_identity(p));
       if (!found) continue;
       if (!found->note.empty()) notes.push_back("note: " + found->note);

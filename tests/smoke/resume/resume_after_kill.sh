@@ -14,14 +14,15 @@ pdamp=$1; work=$2; mode=${3:-independent}; every=${5:-0}
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/common.sh"
 rm -rf "$work"; mkdir -p "$work"
-args=("$here/sdof_study.toml" --no-plot -j 2 --set "sweep.mode=\"$mode\"")
-# Checkpoints by count only (none by time), or none at all.
-args+=(--set "run.checkpoint_cycles=$every" --set "run.checkpoint_minutes=0")
+base=("$here/sdof_study.toml" --no-plot -j 2 --set "sweep.mode=\"$mode\"")
+# Checkpoints by count only (none by time), or none at all; the reference takes none (writing
+# them must not change a bit).
+args=("${base[@]}" --set "run.checkpoint_cycles=$every" --set "run.checkpoint_minutes=0")
 run() { "$pdamp" run "${args[@]}" "$@"; }
 
 # check_checkpoints FOLDER: the checkpoint lines of the killed run (log1) against the rerun's
 # resume lines (err2) and the points recorded before the rerun (FOLDER.before).
-refused_once=0
+refused_once=0 continued=0
 check_checkpoints() {
   local out=$1 p c last resumed
   # Every N cycles, no gap (cycle 0: a continuation point's start state).
@@ -39,6 +40,7 @@ check_checkpoints() {
     (( resumed == last || resumed == last + every )) \
       || { echo "FAIL: point $p continued from cycle $resumed, its newest checkpoint was at $last"; exit 1; }
     echo "  point $p continued from cycle $resumed (checkpoints every $every cycles)"
+    continued=$((continued + 1))
   done
   # No finished point computed again.
   for p in $(sed -n 's/^finished point \([0-9]*\) .*/\1/p' "$out.log2"); do
@@ -59,7 +61,7 @@ refuse_damaged() {
 }
 
 start=$(date +%s.%N)
-run -o "$work/reference" -q
+"$pdamp" run "${base[@]}" --set "run.checkpoint_cycles=0" --set "run.checkpoint_minutes=0" -o "$work/reference" -q
 wall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.3f", b - a }')
 total=$(ls "$work/reference/points" | wc -l)
 echo "uninterrupted: $total points in $wall s"
@@ -70,6 +72,12 @@ for seed in $(seq 11 $((10 + ${4:-4}))); do
   delay=$(awk -v s="$seed" -v w="$wall" 'BEGIN { srand(s); printf "%.3f", w * (0.05 + 0.8 * rand()) }')
   "$pdamp" run "${args[@]}" -o "$out" -v > "$out.log1" 2> "$out.err1" &  # $! is pdamp itself
   pid=$!
+  if (( every > 0 )); then
+    # With checkpoints: a random moment after the first one (else the kill may fall into the fill
+    # of a case, when no point is in progress), a fraction in [0, 0.4) of the run's time.
+    for _ in $(seq 400); do grep -q '^checkpoint of point' "$out.log1" 2>/dev/null && break; sleep 0.05; done
+    delay=$(awk -v s="$seed" -v w="$wall" 'BEGIN { srand(s); printf "%.3f", w * 0.4 * rand() }')
+  fi
   sleep "$delay"
   kill -KILL "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
@@ -97,7 +105,13 @@ for seed in $(seq 11 $((10 + ${4:-4}))); do
   [[ ! -e $out/running.json ]] || { echo "FAIL: running marker left after a finished run"; exit 1; }
 done
 
-# A rerun of the finished folder computes nothing and writes the same tables.
+if (( every > 0 )); then
+  (( continued > 0 && refused_once == 1 )) \
+    || { echo "FAIL: no kill left a checkpoint to continue from ($continued continued)"; exit 1; }
+fi
+
+# A rerun of the finished folder computes nothing and writes the same tables (the checkpoint
+# intervals, which differ from the reference's, are not part of the case's identity).
 run -o "$work/reference" -v > "$work/again.log" 2> "$work/again.err"
 (( $(grep -c '^finished point' "$work/again.log" || true) == 0 )) || { echo "FAIL: a finished study ran again"; exit 1; }
 echo "PASS"
