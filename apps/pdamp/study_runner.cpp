@@ -160,17 +160,25 @@ int run_in_folder(const config::CaseConfig& c, StudyDriver& driver, const RunOpt
   std::map<std::size_t, std::string> resume_states;
   std::set<std::size_t> stopped_with_checkpoint;
   {
-    std::set<std::size_t> in_scope;
-    for (std::size_t t : todo) in_scope.insert(s.tasks()[t].points.begin(), s.tasks()[t].points.end());
+    // A task continues at its first unfinished point (a continuation branch's later points have
+    // no state to continue from yet).
+    std::set<std::size_t> in_scope, continuing;
+    for (std::size_t t : todo) {
+      const auto& points = s.tasks()[t].points;
+      in_scope.insert(points.begin(), points.end());
+      const auto first = std::find_if(points.begin(), points.end(), [&](std::size_t p) { return !s.has(p); });
+      if (first != points.end()) continuing.insert(*first);
+    }
     checkpoints.remove_leftovers(std::vector<std::size_t>(in_scope.begin(), in_scope.end()));
     for (std::size_t p : checkpoints.points()) {
       if (p < s.point_count() && s.has(p)) {
         checkpoints.remove(p);
         continue;
       }
-      // Another shard's, not a point of this study, or an MPI job's (its worker ranks keep no
-      // checkpoints: their points in progress run again from their start).
-      if (!in_scope.count(p) || ranks > 1) continue;
+      // Not where a task continues, another shard's, not a point of this study, an MPI job's (its worker ranks keep no
+      // checkpoints: their points in progress run again from their start), or a run with
+      // checkpoints off (its points start again; the files go when they finish).
+      if (!continuing.count(p) || ranks > 1 || !c.run.checkpoints()) continue;
       auto found = checkpoints.newest(p, s.point_identity(p));
       if (!found) continue;
       if (!found->note.empty()) notes.push_back("note: " + found->note);

@@ -34,6 +34,9 @@ check_checkpoints() {
   for p in $(sed -n 's/^checkpoint of point \([0-9]*\) .*/\1/p' "$out.log1" | sort -u); do
     grep -qx "p$(printf %08d "$p").rec" "$out.before" && continue
     last=$(sed -n "s/^checkpoint of point $p at cycle \([0-9]*\)$/\1/p" "$out.log1" | tail -1)
+    # A start state (cycle 0) is written just before the previous point's record: killed between
+    # the two, the branch continues at the previous point, and this state waits for its turn.
+    if (( last == 0 )) && ! grep -qx "p$(printf %08d $((p - 1))).rec" "$out.before"; then continue; fi
     resumed=$(sed -n "s/^pdamp: point $p (.*) continues from its checkpoint at cycle \([0-9]*\) .*/\1/p" "$out.err2")
     [[ -n $resumed ]] || { echo "FAIL: point $p had a checkpoint (cycle $last) but started again"; cat "$out.err2"; exit 1; }
     # The newest: the last one announced, or the next one if the kill fell between its write and its line.
