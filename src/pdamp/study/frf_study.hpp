@@ -8,6 +8,10 @@
 // sweep frequency to steady state (frequency_point.hpp): independent points in parallel, or a
 // continuation sweep (up or down) carrying the state from point to point. A case whose dampers
 // hold no particle (fill ratio 0) is the empty structure: its response is the linear one.
+// With checkpoints (run.checkpoint_cycles / checkpoint_minutes, when the runner keeps them) every
+// point but the recorded one hands out its state on that schedule and when a stop is requested;
+// a continuation branch also hands out, as each frequency finishes, the state the next one
+// starts from, and continues at its first unfinished frequency when started again.
 // Per case: the resonance (peak of the first response point), the peak reduction against the
 // empty structure's linear peak at the same excitation amplitude, the half-power equivalent
 // damping ratio, and the dissipated power and its split at resonance; over the runs of a case,

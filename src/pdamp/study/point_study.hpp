@@ -12,6 +12,10 @@
 //          one worker). A task is finished when all its points are.
 // Serial runs are bitwise repeatable: every task starts from its run's settled beds, so results
 // do not depend on which worker runs it or in which order.
+// Checkpoints: a point in progress may hand out its state as bytes at a cycle boundary
+// (TaskHooks::on_checkpoint; frequency_point.hpp, PointCheckpointing), and a task started again
+// continues from the newest state it is given back (TaskHooks::resume_state), with the same
+// result bytes; the study never writes a file.
 #include <atomic>
 #include <cstdint>
 #include <functional>
