@@ -160,7 +160,8 @@ std::string check_value(const KeySpec& s, const toml::node& n) {
   }
   std::string hint = best.empty() ? fmt::format("known keys here: {}", fmt::join(siblings, ", "))
                                   : fmt::format("did you mean '{}'?", best);
-  throw InputError(fmt::format("{}: unknown key '{}'; {}", line_prefix(doc.filename, &n), echo(display), hint));
+  // Bounded as a whole: a long list of siblings must not push the line past its limit.
+  throw InputError(one_line(fmt::format("{}: unknown key '{}'; {}", line_prefix(doc.filename, &n), echo(display), hint)));
 }
 
 // Walks the document, checking every key against the schema.
