@@ -1,16 +1,20 @@
 // Checkpoint files of points in progress: the two files alternate and the newest is read back;
 // a damaged newest one falls back to the older with a note; a truncated, corrupted or foreign
 // (another format version, another case, another point) file is refused with one line that names
-// the file and says what to do; a finished point's files go.
+// the file and says what to do; a finished point's files go. When a point takes one: by count, by
+// wall time, and at once when a stop is requested.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "pdamp/core/error.hpp"
 #include "pdamp/io/point_checkpoint.hpp"
 #include "pdamp/io/run_manifest.hpp"
+#include "pdamp/study/point_study.hpp"
 
 namespace pdamp {
 namespace {
@@ -136,6 +140,28 @@ TEST(PointCheckpointFiles, BadFilesAreRefusedWithOneLineNamingTheFile) {
   c.write(7, "id7", 8, kState2);
   write(file, other);
   expect_refused("another version");
+}
+
+TEST(CheckpointSchedule, ByCountByTimeAndOnStop) {
+  bool stopping = false;
+  study::CheckpointSchedule by_count(4, 0.0, [&] { return stopping; });
+  EXPECT_FALSE(by_count.due(1));
+  EXPECT_FALSE(by_count.due(3));
+  EXPECT_TRUE(by_count.due(4));
+  EXPECT_TRUE(by_count.due(8));
+  EXPECT_FALSE(by_count.due(9));
+  stopping = true;  // a stop: the next boundary, whatever the count
+  EXPECT_TRUE(by_count.due(9));
+  stopping = false;
+  // 0.001 min = 60 ms since the last checkpoint (or the start).
+  study::CheckpointSchedule by_time(0, 0.001, {});
+  EXPECT_FALSE(by_time.due(1));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_TRUE(by_time.due(2));
+  by_time.taken();
+  EXPECT_FALSE(by_time.due(3));
+  study::CheckpointSchedule never(0, 0.0, {});
+  for (std::uint64_t c = 1; c < 100; ++c) EXPECT_FALSE(never.due(c));
 }
 
 }  // namespace
