@@ -68,10 +68,13 @@ TEST(RefinedSweep, CoarseAndFineSpacingAgreeWithinTheirIntervals) {
     EXPECT_NEAR(r->baseline_peak.amplitude * F / xr, 1.0, 1e-6);
     EXPECT_NEAR(r->baseline_peak.frequency / fr, 1.0, 1e-6);
     EXPECT_NEAR(r->cases[1].exact_reference_peak / xr, 1.0, 1e-6);
-    // The refined empty case is resolved too: its sampled peak meets the exact one to the
-    // tolerance's order (0.005 in frequency gives (0.005 / 0.02)^2 / 2 = 3 % at the sample, the
-    // parabola through three samples that close does far better: 1e-4).
-    EXPECT_NEAR(r->cases[0].peak.amplitude / xr, 1.0, 1e-4);
+    // The empty case (no particle) is the linear model itself: its figures are the exact ones,
+    // not its grid's (a parabola through the coarse samples is off by per cent), and it reduces
+    // nothing, exactly.
+    EXPECT_NEAR(r->cases[0].peak.amplitude / xr, 1.0, 1e-6);
+    EXPECT_NEAR(r->cases[0].peak.frequency / fr, 1.0, 1e-6);
+    EXPECT_EQ(r->cases[0].reduction_exact_db, 0.0);
+    EXPECT_EQ(r->cases[0].reduction_db, 0.0);
   }
   const auto& c = coarse.cases[1];
   const auto& f = fine.cases[1];

@@ -70,6 +70,21 @@ void finish_case(CaseResult& cr, const FrfStudyResult& r, double tolerance) {
   cr.reduction_db_interval = reduction_interval_sampled(cr.peak.amplitude, pi.amplitude, cr.reference_peak,
                                                         ref_resolution);
   cr.reduction_exact_db_interval = reduction_interval_exact(pi.amplitude, cr.exact_reference_peak);
+  // A run without particles is the empty structure itself: its figures are the linear model's
+  // exact ones (maximised on the modal FRF), not the grid's; its reductions are 0 dB exactly.
+  const bool linear_run =
+      !cr.points.empty() && std::all_of(cr.points.begin(), cr.points.end(), [](const auto& p) { return p.linear; });
+  if (linear_run) {
+    cr.peak = r.baseline_peak;
+    cr.peak.amplitude *= cr.info.amplitude;
+    cr.peak_resolved = true;
+    cr.reference_peak = cr.exact_reference_peak = cr.peak.amplitude;
+    cr.reduction_db = cr.reduction_percent = cr.reduction_exact_db = 0.0;
+    cr.frequency_interval = {cr.peak.frequency, cr.peak.frequency};
+    cr.peak_interval = {cr.peak.amplitude, cr.peak.amplitude};
+    cr.damping_ratio_interval = {cr.peak.damping_ratio, cr.peak.damping_ratio};
+    cr.reduction_db_interval = cr.reduction_exact_db_interval = {0.0, 0.0};
+  }
   double best = 1e300;
   for (std::size_t i = 0; i < cr.points.size(); ++i) {
     const double d = std::abs(cr.points[i].frequency - cr.peak.frequency);
