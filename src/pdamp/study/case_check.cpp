@@ -89,8 +89,8 @@ std::string check_coupled(const config::CaseConfig& c) {
                    prep.continuation ? "continuation sweep" : "independent points", c.responses.size());
   if (prep.refine_slots > 0)
     s += fmt::format("refinement: up to {} more points per run around its peak and half-power points (sweep.refine_points, "
-                     "to sweep.refine_tolerance = {:g}); the run-time estimate below counts the requested frequencies "
-                     "only, each added point costs about as much as one of them\n",
+                     "to sweep.refine_tolerance = {:g}); the estimate below counts the requested frequencies, its "
+                     "bound (at most) every slot too\n",
                      prep.refine_slots, c.sweep.refine_tolerance);
   const auto [fmin, fmax] = std::minmax_element(prep.frequencies.begin(), prep.frequencies.end());
   std::size_t largest_case = 0;
@@ -140,9 +140,10 @@ std::string check_coupled(const config::CaseConfig& c) {
                      tr.info.index, t.spheres, t.scaled ? ", in a cavity scaled down to that count" : "",
                      t.fill_wall_seconds, t.fill_steps, at);
     s += fmt::format("estimated run time on {} worker(s) ({} cores): about {} (fill and settle {} CPU, points {} CPU; "
-                     "longest task {}), at most {} if every point runs to sweep.max_cycles; {} CPU in all\n",
+                     "longest task {}), at most {} if every point runs to sweep.max_cycles{}; {} CPU in all\n",
                      e.workers, cores, seconds(e.wall), seconds(e.fill_cpu), seconds(e.points_cpu),
-                     seconds(e.longest_task_wall), seconds(e.max_wall), seconds(e.fill_cpu + e.points_cpu));
+                     seconds(e.longest_task_wall), seconds(e.max_wall),
+                     prep.refine_slots > 0 ? " and refinement takes every slot" : "", seconds(e.fill_cpu + e.points_cpu));
   }
   s += memory_line(largest_case, std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(jobs),
                                                                                  prep.runs.size())));

@@ -221,7 +221,20 @@ RunEstimate estimate_frf_run(const config::CaseConfig& c, const FrfPreparation& 
     e.max_particle_steps += static_cast<double>(task.max_steps) * n;
     double wall = 0.0, max_wall = 0.0;
     for (std::size_t point : task.points) {
-      if (run.empty || point % ppr >= nf) continue;  // a refinement slot: its frequency is not known yet
+      if (run.empty) continue;
+      if (point % ppr >= nf) {
+        // A refinement slot: its frequency is planned when it runs, near the peak; the expected
+        // figures leave it out (most runs resolve with few or none), the bound counts it in full
+        // at the busiest trial frequency's rate.
+        const double fb = t.points.size() > 1 ? t.points[1].frequency : p.frequencies[nf / 2];
+        const std::uint64_t most_steps = max_point_steps(fb, run.time_step.dt, p.substeps, p.rule);
+        const double most = static_cast<double>(most_steps) * n;
+        e.max_steps += most_steps;
+        e.max_particle_steps += most;
+        max_wall += most * t.wall_per_particle_step(fb);
+        e.max_points_cpu += most * t.cpu_per_particle_step(fb);
+        continue;
+      }
       const double f = p.frequencies[point % ppr];
       const double steps = static_cast<double>(expected_point_steps(f, run.time_step.dt, p.substeps, p.rule)) * n;
       const double most = static_cast<double>(max_point_steps(f, run.time_step.dt, p.substeps, p.rule)) * n;
