@@ -95,9 +95,20 @@ class Study:
         self.exact_empty_peak = col("exact_empty_peak_displacement_m")
         # The reduction against the empty structure's exact (linear-model) peak.
         self.reduction = col("peak_reduction_vs_exact_empty_dB", "peak_reduction_exact_dB", "peak_reduction_dB")
+        # Its 95 % interval (point standard errors and the curve's resolution, docs/theory/coupling.md),
+        # and the resonance's; absent in tables without intervals: the peak sample's spread instead.
+        low = cases.column("peak_reduction_vs_exact_empty_low_dB", required=False, convert=number)
+        high = cases.column("peak_reduction_vs_exact_empty_high_dB", required=False, convert=number)
+        self.reduction_interval = dict(zip(self.cases, zip(low, high))) if low and high else None
+        low = cases.column("resonance_frequency_low_Hz", required=False, convert=number)
+        high = cases.column("resonance_frequency_high_Hz", required=False, convert=number)
+        self.resonance_interval = dict(zip(self.cases, zip(low, high))) if low and high else None
         self.all_settled = dict(zip(self.cases, cases.column("all_settled", convert=lambda s: s.strip() == "1")))
 
     def empty_resonance(self):
+        empty = [k for k in self.cases if self.particles[k] == 0]
+        if empty:  # the linear model's exact resonance
+            return self.resonance[empty[0]]
         i = max(range(len(self.baseline_h)), key=lambda j: self.baseline_h[j])
         return self.baseline_f[i]
 
@@ -184,64 +195,104 @@ def peak_scatter(s, k):
     return 0.0
 
 
+class Figure:
+    """A figure with its interval [low, high]: the 95 % interval of the tables where they give one,
+    else the value ± the peak sample's block-to-block spread."""
+
+    def __init__(self, value, low, high):
+        self.value, self.low, self.high = value, low, high
+
+    def __str__(self):
+        return f"{self.value:.1f} [{self.low:.1f}, {self.high:.1f}]"
+
+    def apart(self, other):
+        """The two intervals do not overlap: the difference is resolved."""
+        return self.high < other.low or other.high < self.low
+
+
+def reduction_of(s, k):
+    r = s.reduction[k]
+    if s.reduction_interval is not None and not any(map(math.isnan, s.reduction_interval[k])):
+        return Figure(r, *s.reduction_interval[k])
+    n = peak_scatter(s, k)
+    return Figure(r, r - n, r + n)
+
+
 def claims(val, fill, dens):
     """The seed's claims, each judged from this example's numbers by the stated criterion. A
-    difference counts as resolved when it exceeds the sum of the two cases' peak scatters."""
+    difference counts as resolved when the two cases' intervals do not overlap."""
     lines = []
     fk = sorted((k for k in fill.cases if fill.particles[k] > 0), key=lambda k: fill.value[k])
     dk = sorted((k for k in dens.cases if dens.particles[k] > 0), key=lambda k: dens.value[k])
-    red_f = {round(fill.value[k] * 100): (fill.reduction[k], peak_scatter(fill, k)) for k in fk}
-    red_d = [(dens.value[k], dens.reduction[k], peak_scatter(dens, k)) for k in dk]
-    pm = lambda r, n: f"{r:.1f} ± {n:.1f}"
+    red_f = {round(fill.value[k] * 100): reduction_of(fill, k) for k in fk}
+    red_d = [(dens.value[k], reduction_of(dens, k)) for k in dk]
     vk = [k for k in val.cases if val.particles[k] > 0][0]
     f50 = [k for k in fk if round(fill.value[k] * 100) == 50][0]
     force_effect = abs(fill.reduction[f50] - val.reduction[vk])
-    span_f = max(r for r, _ in red_f.values()) - min(r for r, _ in red_f.values())
-    span_d = max(r for _, r, _ in red_d) - min(r for _, r, _ in red_d)
+    span_f = max(r.value for r in red_f.values()) - min(r.value for r in red_f.values())
+    span_d = max(r.value for _, r in red_d) - min(r.value for _, r in red_d)
     ok = span_f > force_effect and span_d > force_effect
     lines.append(("Fill ratio and density dominate",
                   "holds" if ok else ("partly: fill ratio does, density does not" if span_f > force_effect
                                       else "does not hold"),
                   f"peak reduction spans {span_f:.1f} dB over fill 30-90 % and {span_d:.1f} dB over density "
                   f"400-18 000 kg/m³, against {force_effect:.1f} dB for a 4x force (0.4 -> 1.6 N at 50 % fill, "
-                  f"{pm(val.reduction[vk], peak_scatter(val, vk))} -> {pm(*red_f[50])} dB); criterion: each span "
-                  "larger than the force's effect (size, friction and restitution are not varied here)"))
+                  f"{reduction_of(val, vk)} -> {red_f[50]} dB); criterion: each span larger than the force's "
+                  "effect (size, friction and restitution are not varied here)"))
     steps = list(zip(red_d, red_d[1:]))
-    mono = all(b[1] < a[1] for a, b in steps)
-    unresolved = [f"{a[0]:g} -> {b[0]:g}" for a, b in steps if abs(b[1] - a[1]) <= a[2] + b[2]]
-    ends = red_d[0][1] - red_d[-1][1] > red_d[0][2] + red_d[-1][2]
+    mono = all(b[1].value < a[1].value for a, b in steps)
+    unresolved = [f"{a[0]:g} -> {b[0]:g}" for a, b in steps if not a[1].apart(b[1])]
+    ends = red_d[0][1].apart(red_d[-1][1])
     if mono:
-        verdict = ("holds" if not unresolved else "holds as a trend (every step within the scatter)" if ends
-                   else "not resolved: the means fall with density, by less than the scatter")
+        verdict = ("holds" if not unresolved else "holds as a trend (the lightest and the densest apart, "
+                   "the steps between within their intervals)" if ends
+                   else "not resolved: the means fall with density, within the intervals")
     else:
-        verdict = "partly: the densest damp better than the lightest, not at every step" if ends else "does not hold"
+        verdict = "partly: the densest damp better than the lightest, not at every step" if ends else \
+            "does not hold on the means (every difference within the intervals)" if unresolved == \
+            [f"{a[0]:g} -> {b[0]:g}" for a, b in steps] else "does not hold"
     lines.append(("Denser particles damp better", verdict,
-                  "peak reduction (dB) by density (kg/m³): " + ", ".join(f"{d:g}: {pm(r, n)}" for d, r, n in red_d)
+                  "peak reduction (dB) by density (kg/m³): " + ", ".join(f"{d:g}: {r}" for d, r in red_d)
                   + "; criterion: the reduction grows with every step in density"
-                  + (f" (steps within the scatter: {', '.join(unresolved)})" if unresolved else "")))
-    (r30, n30), (r50, n50), (r70, n70) = red_f[30], red_f[50], red_f[70]
-    better = r70 < r30 and r70 < r50
-    resolved = r30 - r70 > n30 + n70 and r50 - r70 > n50 + n70
+                  + (f" (steps within the intervals: {', '.join(unresolved)})" if unresolved else "")))
+    r30, r50, r70 = red_f[30], red_f[50], red_f[70]
+    better = r70.value < r30.value and r70.value < r50.value
+    resolved = r70.apart(r30) and r70.apart(r50)
     lines.append(("70 % fill damps better than 30 % and 50 %",
-                  ("holds" if resolved else "not resolved: 70 % is best on the means, within the scatter") if better
-                  else "does not hold",
-                  f"peak reduction at 30 / 50 / 70 % fill: {pm(r30, n30)} / {pm(r50, n50)} / {pm(r70, n70)} dB "
-                  "(1.6 N)"))
+                  ("holds" if resolved else "not resolved: 70 % is best on the means, within the intervals")
+                  if better else "does not hold",
+                  f"peak reduction at 30 / 50 / 70 % fill: {r30} / {r50} / {r70} dB (1.6 N)"))
     f0 = fill.empty_resonance()
-    shifts = [(round(fill.value[k] * 100), fill.resonance[k] - f0) for k in fk]
-    worst = max(abs(x) for _, x in shifts)
-    lines.append(("Fill ratio hardly moves the resonance",
-                  "holds" if worst < 0.01 * f0 else "does not hold",
+    ri = fill.resonance_interval
+
+    def shift(k):
+        x = fill.resonance[k] - f0
+        if ri is None or any(map(math.isnan, ri[k])):
+            return x, f"{x:+.2f} Hz"
+        return x, f"{x:+.2f} Hz [{ri[k][0] - f0:+.2f}, {ri[k][1] - f0:+.2f}]"
+
+    shifts = [(round(fill.value[k] * 100), *shift(k)) for k in fk]
+    worst = max(abs(x) for _, x, _ in shifts)
+    reach = max((max(abs(ri[k][0] - f0), abs(ri[k][1] - f0)) for k in fk if not any(map(math.isnan, ri[k]))),
+                default=0.0) if ri is not None else 0.0
+    limit = 0.01 * f0
+    beyond = ri is not None and any(min(abs(ri[k][0] - f0), abs(ri[k][1] - f0)) >= limit
+                                    and (ri[k][0] - f0) * (ri[k][1] - f0) > 0 for k in fk)
+    verdict = ("does not hold" if beyond else "holds" if worst < limit and reach < limit else
+               f"holds on the means; the intervals reach {reach:.1f} Hz ({100 * reach / f0:.1f} %)"
+               if worst < limit else
+               f"not resolved: a mean shift of {worst:.2f} Hz, with intervals reaching {reach:.1f} Hz")
+    lines.append(("Fill ratio hardly moves the resonance", verdict,
                   f"resonance shift from the empty blade's {f0:.2f} Hz by fill (%): "
-                  + ", ".join(f"{p}: {x:+.2f} Hz" for p, x in shifts)
-                  + f"; criterion: every shift below 1 % ({0.01 * f0:.2f} Hz; the sweep's spacing near the peak "
-                  "is 0.5 Hz)"))
+                  + ", ".join(f"{p}: {t}" for p, _, t in shifts)
+                  + f"; criterion: every shift below 1 % ({0.01 * f0:.2f} Hz)"))
     unsettled = [f"{os.path.basename(s.folder)} case {k}" for s in (val, fill, dens) for k in s.cases
                  if not s.all_settled[k]]
     text = "| claim | in pdamp | from these numbers |\n|---|---|---|\n"
     text += "".join(f"| {a} | {b} | {c} |\n" for a, b, c in lines)
-    text += ("\n± is the block-to-block spread of the sample nearest each damped peak, in dB; a difference "
-             "counts as resolved when it exceeds the sum of the two spreads.\n")
+    text += ("\n[low, high] is each figure's 95 % interval (`cases.csv`: the points' standard errors and the "
+             "refined curve's resolution; docs/theory/coupling.md); a difference counts as resolved when the two "
+             "intervals do not overlap.\n")
     text += ("\nCases with a point not settled within sweep.max_cycles: " +
              (", ".join(unsettled) if unsettled else "none") + "\n")
     return text
