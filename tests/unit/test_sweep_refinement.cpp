@@ -156,6 +156,27 @@ TEST(FrfIntervals, ResolutionTermShrinksWithTheSpacingAndCoversTheTruth) {
   }
 }
 
+TEST(FrfIntervals, DampingRatioIntervalStopsAtZero) {
+  // A chaotic bed's points scatter by tens of per cent from block to block: on a lightly sampled
+  // peak the propagated half-width of zeta can exceed zeta itself. Damping of a passive structure
+  // with its dampers is never negative, so the interval's low end is 0 there; the high end keeps
+  // the whole half-width (the same noise without the bound gives a negative low end, checked
+  // through the symmetric high end).
+  std::vector<double> f, a, u;
+  std::vector<int> b;
+  for (double x = 16.0; x <= 24.0; x += 1.0) {
+    f.push_back(x);
+    a.push_back(sdof(x));
+    u.push_back(0.4 * sdof(x));
+    b.push_back(2);
+  }
+  const PeakMetrics m = peak_metrics(f, a);
+  ASSERT_TRUE(m.resolved);
+  const PeakIntervals i = peak_intervals(f, a, u, b, m);
+  EXPECT_EQ(i.damping_ratio.low, 0.0);
+  EXPECT_GT(i.damping_ratio.high - m.damping_ratio, m.damping_ratio);
+}
+
 // A study of fake points: each point's payload is its index; records the order in which tasks
 // start and checks that every task it comes after is finished by then.
 class FakeStudy : public PointStudy {

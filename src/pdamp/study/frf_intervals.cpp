@@ -130,8 +130,11 @@ PeakIntervals peak_intervals(std::span<const double> f, std::span<const double> 
     out.frequency = about(m.frequency, half(sf, nu_f, std::abs(m.frequency - alt.frequency)));
     out.amplitude = about(m.amplitude, half(sa, nu_a, out.amplitude_resolution));
   }
-  if (m.interior && m.resolved && alt.resolved)
+  if (m.interior && m.resolved && alt.resolved) {
     out.damping_ratio = about(m.damping_ratio, half(sz, nu_z, std::abs(m.damping_ratio - alt.damping_ratio)));
+    // A passive structure with its dampers has no negative damping: the interval stops at 0.
+    if (out.damping_ratio.low < 0.0) out.damping_ratio.low = 0.0;
+  }
   return out;
 }
 
