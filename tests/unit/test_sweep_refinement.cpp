@@ -177,6 +177,25 @@ TEST(FrfIntervals, DampingRatioIntervalStopsAtZero) {
   EXPECT_GT(i.damping_ratio.high - m.damping_ratio, m.damping_ratio);
 }
 
+TEST(FrfIntervals, AScatterLargerThanThePeakGivesAnUnboundedReduction) {
+  // A peak sample whose standard error exceeds its amplitude: the amplitude's interval starts at
+  // 0 m (never below), and the reduction's low end is -inf dB, not a missing value.
+  std::vector<double> f, a, u;
+  std::vector<int> b;
+  for (double x = 16.0; x <= 24.0; x += 0.5) {
+    f.push_back(x);
+    a.push_back(sdof(x));
+    u.push_back(std::abs(x - 20.0) < 0.3 ? 2.0 * sdof(x) : 0.0);
+    b.push_back(6);
+  }
+  const PeakMetrics m = peak_metrics(f, a);
+  const PeakIntervals i = peak_intervals(f, a, u, b, m);
+  EXPECT_EQ(i.amplitude.low, 0.0);
+  const Interval r = reduction_interval_exact(i.amplitude, 2.0 * m.amplitude);
+  EXPECT_TRUE(std::isinf(r.low) && r.low < 0) << r.low;
+  EXPECT_NEAR(r.high, 20.0 * std::log10(i.amplitude.high / (2.0 * m.amplitude)), 1e-12);
+}
+
 // A study of fake points: each point's payload is its index; records the order in which tasks
 // start and checks that every task it comes after is finished by then.
 class FakeStudy : public PointStudy {

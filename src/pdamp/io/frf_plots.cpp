@@ -110,6 +110,8 @@ def bars(row, col, fallback_sd=None, count=1):
     lo, hi = num(row, marked(col, "low")), num(row, marked(col, "high"))
     if math.isfinite(lo) and math.isfinite(hi):
         return max(v - lo, 0.0), max(hi - v, 0.0)
+    if lo == -math.inf and math.isfinite(hi):  # unbounded below (a peak reduction of a chaotic peak)
+        return math.inf, max(hi - v, 0.0)
     sd = num(row, marked(col, "sd")) if fallback_sd is None else fallback_sd
     if math.isfinite(sd) and count > 1:
         return sd / math.sqrt(count), sd / math.sqrt(count)
@@ -223,8 +225,13 @@ for p in params:
                                (axes[2], "resonance_frequency_Hz", 1.0)):
             y = [num(c, col) * scale for c in cs]
             e = [bars(c, col, count=int(num(c, "seeds", 1))) for c in cs]
-            line = ax.errorbar(x, y, yerr=[[a * scale for a, _ in e], [b * scale for _, b in e]], fmt="o-", ms=4,
-                               capsize=3, label=label)
+            finite = [(a if math.isfinite(a) else 0.0, b) for a, b in e]
+            line = ax.errorbar(x, y, yerr=[[a * scale for a, _ in finite], [b * scale for _, b in finite]],
+                               fmt="o-", ms=4, capsize=3, label=label)
+            for xi, yi, (a, _) in zip(x, y, e):  # an interval without a low end: an arrow down
+                if not math.isfinite(a):
+                    ax.annotate("", xy=(xi, yi - 4.0), xytext=(xi, yi),
+                                arrowprops=dict(arrowstyle="->", color=line[0].get_color(), lw=1))
             if col == "peak_displacement_m":
                 ref = [num(c, "exact_empty_peak_displacement_m") * 1e3 for c in cs]
                 ax.plot(x, ref, "--", color=line[0].get_color(), lw=1, alpha=0.7)

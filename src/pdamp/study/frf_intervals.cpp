@@ -129,6 +129,9 @@ PeakIntervals peak_intervals(std::span<const double> f, std::span<const double> 
   if (m.interior) {
     out.frequency = about(m.frequency, half(sf, nu_f, std::abs(m.frequency - alt.frequency)));
     out.amplitude = about(m.amplitude, half(sa, nu_a, out.amplitude_resolution));
+    // An amplitude is not negative: a peak sample whose scatter exceeds it (a chaotic point) gives
+    // an interval from 0.
+    if (out.amplitude.low < 0.0) out.amplitude.low = 0.0;
   }
   if (m.interior && m.resolved && alt.resolved) {
     out.damping_ratio = about(m.damping_ratio, half(sz, nu_z, std::abs(m.damping_ratio - alt.damping_ratio)));
@@ -139,8 +142,11 @@ PeakIntervals peak_intervals(std::span<const double> f, std::span<const double> 
 }
 
 Interval reduction_interval_exact(const Interval& amplitude, double reference) {
-  if (!(amplitude.low > 0) || !std::isfinite(amplitude.high) || !(reference > 0)) return {kNaN, kNaN};
-  return {20.0 * std::log10(amplitude.low / reference), 20.0 * std::log10(amplitude.high / reference)};
+  if (!(amplitude.low >= 0) || !std::isfinite(amplitude.high) || !(reference > 0)) return {kNaN, kNaN};
+  // A low end of 0 m is a reduction without bound: -inf dB.
+  const double low = amplitude.low > 0 ? 20.0 * std::log10(amplitude.low / reference)
+                                       : -std::numeric_limits<double>::infinity();
+  return {low, 20.0 * std::log10(amplitude.high / reference)};
 }
 
 Interval reduction_interval_sampled(double amplitude, const Interval& amplitude_interval, double reference,
