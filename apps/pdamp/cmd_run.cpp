@@ -77,6 +77,18 @@ void print_frequency_response(const study::FrfStudyResult& r, const config::Case
     fmt::print("refinement added {} point(s); {} of {} runs resolve their peak to sweep.refine_tolerance = {:g}{}\n",
                refined, r.cases.size() - unresolved, r.cases.size(), c.sweep.refine_tolerance,
                unresolved > 0 ? " (peak_resolved = 0 in runs.csv: raise sweep.refine_points or refine the grid)" : "");
+  if (c.sweep.mode != config::SweepConfig::Mode::Independent) {
+    // A continuation branch's jump (branch_jumps.hpp): where the response changes by more than
+    // the linear resonance explains.
+    for (const auto& cr : r.cases)
+      if (cr.jump)
+        fmt::print("case {} fill seed {}: the branch jumps between {:.6g} and {:.6g} Hz, amplitude {:.4g} -> {:.4g} m\n",
+                   cr.info.index, cr.fill_seed, cr.jump->low(), cr.jump->high(), cr.jump->amplitude_before,
+                   cr.jump->amplitude_after);
+      else
+        fmt::print("case {} fill seed {}: the branch does not jump (no step beyond {:g} x the linear change)\n",
+                   cr.info.index, cr.fill_seed, study::kJumpRatio);
+  }
   fmt::print("95 % intervals of each figure: <name>_low_<unit>, <name>_high_<unit> in runs.csv and cases.csv\n");
   fmt::print("results in {}/ (frf.csv, cases.csv, runs.csv, energy.csv, summary.json, baseline.csv, resolved.toml, "
              "manifest.json) in {:.1f} s\n", c.run.output, r.wall_seconds);

@@ -99,6 +99,12 @@ TEST(FrfStudy, IndependentAndContinuationSweeps) {
     // Tidy: a header and one row per case x frequency x response point.
     const std::string frf = io::read_text_file(folder + "/frf.csv");
     EXPECT_EQ(std::count(frf.begin(), frf.end(), '\n'), 1 + 2 * 3 * 1);
+    // The empty case's branch is its linear response: every step is what the linear curve
+    // explains (excess 0 to rounding), so it never jumps; an independent sweep has no branch.
+    EXPECT_FALSE(r.cases[0].jump);
+    if (mode == "independent") EXPECT_FALSE(r.cases[1].jump);
+    const std::string runs = io::read_text_file(folder + "/runs.csv");
+    EXPECT_NE(runs.find("jump_low_Hz,jump_high_Hz,jump_amplitude_before_m,jump_amplitude_after_m"), std::string::npos);
   }
 }
 

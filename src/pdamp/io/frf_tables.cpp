@@ -6,6 +6,7 @@
 // parameter is a column; the names carry their units in the one spelling of io/units.hpp.
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 
 #include "pdamp/io/fill_json.hpp"
@@ -143,6 +144,20 @@ std::string frf_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
   return t.csv();
 }
 
+namespace {
+
+// A continuation branch's jump (branch_jumps.hpp): the interval that holds it and the amplitudes
+// either side in sweep order; NaN (null in summary.json) when the branch does not jump.
+constexpr std::array<const char*, 4> kJumpColumns{"jump_low_Hz", "jump_high_Hz", "jump_amplitude_before_m",
+                                                  "jump_amplitude_after_m"};
+
+std::array<double, 4> jump_values(const CaseResult& cr) {
+  if (!cr.jump) return {NAN, NAN, NAN, NAN};
+  return {cr.jump->low(), cr.jump->high(), cr.jump->amplitude_before, cr.jump->amplitude_after};
+}
+
+}  // namespace
+
 std::string runs_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
   std::vector<std::string> cols = run_columns(r, c.excitation.kind == config::ExcitationConfig::Kind::Base);
   for (const auto& f : kCaseFigures) {
@@ -155,6 +170,7 @@ std::string runs_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
   cols.emplace_back("all_settled");
   cols.emplace_back("refined_points");
   cols.emplace_back("peak_resolved");
+  for (const char* name : kJumpColumns) cols.emplace_back(name);
   Table t(cols);
   for (const auto& cr : r.cases) {
     std::vector<std::string> row = run_cells(cr);
@@ -168,6 +184,7 @@ std::string runs_csv(const FrfStudyResult& r, const config::CaseConfig& c) {
     row.emplace_back(cr.all_settled ? "1" : "0");
     row.push_back(fmt::format("{}", cr.refined_points));
     row.emplace_back(cr.peak_resolved ? "1" : "0");
+    for (double v : jump_values(cr)) row.push_back(Table::number(v));
     t.add_row(std::move(row));
   }
   return t.csv();
@@ -290,6 +307,10 @@ std::string frf_summary_json(const FrfStudyResult& r, const config::CaseConfig& 
     j.value("all_points_settled", cr.all_settled);
     j.value("refined_points", cr.refined_points);
     j.value("peak_resolved", cr.peak_resolved);
+    {
+      const auto v = jump_values(cr);
+      for (std::size_t i = 0; i < v.size(); ++i) j.value(kJumpColumns[i], v[i]);
+    }
     // 95 % intervals (null: none), named as the tables' columns.
     for (const auto& f : kCaseFigures)
       if (f.low != nullptr) {

@@ -357,6 +357,22 @@ FrfStudyResult FrfStudy::finish(double wall_seconds) {
     } else {
       cr.points = std::move(points);
     }
+    cr.jump.reset();
+    if (continuation_) {  // the branch in sweep order: by frequency, ascending up, descending down
+      const bool up = c_.sweep.mode == config::SweepConfig::Mode::Up;
+      std::vector<const FrequencyPointResult*> branch;
+      for (const auto& p : cr.points) branch.push_back(&p);
+      std::stable_sort(branch.begin(), branch.end(), [&](const FrequencyPointResult* x, const FrequencyPointResult* y) {
+        return up ? x->frequency < y->frequency : x->frequency > y->frequency;
+      });
+      std::vector<double> f, a, l;
+      for (const FrequencyPointResult* p : branch) {
+        f.push_back(p->frequency);
+        a.push_back(p->responses.at(0).displacement.amplitude);
+        l.push_back(std::abs(coupling::linear_response(*r.reference_structure, p->frequency).at(0)));
+      }
+      cr.jump = find_branch_jump(f, a, l);
+    }
     cr.fills = runs_[k]->fills;
     cr.particles = 0;
     cr.particle_mass = 0.0;

@@ -37,6 +37,7 @@
 #include "pdamp/coupling/coupled_structure.hpp"
 #include "pdamp/dem/filling.hpp"
 #include "pdamp/dem/time_step.hpp"
+#include "pdamp/study/branch_jumps.hpp"
 #include "pdamp/study/frequency_point.hpp"
 #include "pdamp/study/frf_preparation.hpp"
 #include "pdamp/study/point_recording.hpp"
@@ -68,6 +69,7 @@ struct CaseResult {
   bool all_settled = true;
   std::size_t refined_points = 0;            // points added by refinement
   bool peak_resolved = false;                // the samples resolve the peak to sweep.refine_tolerance
+  std::optional<BranchJump> jump;            // continuation sweep: the branch's largest jump (branch_jumps.hpp)
   // 95 % intervals (frf_intervals.hpp); NaN ends: none.
   Interval frequency_interval{}, peak_interval{}, reduction_db_interval{}, reduction_exact_db_interval{},
       damping_ratio_interval{};
