@@ -77,6 +77,10 @@ void print_frequency_response(const study::FrfStudyResult& r, const config::Case
     fmt::print("refinement added {} point(s); {} of {} runs resolve their peak to sweep.refine_tolerance = {:g}{}\n",
                refined, r.cases.size() - unresolved, r.cases.size(), c.sweep.refine_tolerance,
                unresolved > 0 ? " (peak_resolved = 0 in runs.csv: raise sweep.refine_points or refine the grid)" : "");
+  if (c.sweep.refine && c.sweep.mode != config::SweepConfig::Mode::Independent)
+    fmt::print("refinement along the branch added {} point(s) (bisecting each run's jump to sweep.refine_tolerance = "
+               "{:g}, at most sweep.refine_points = {} per run)\n",
+               refined, c.sweep.refine_tolerance, c.sweep.refine_points);
   if (c.sweep.mode != config::SweepConfig::Mode::Independent) {
     // A continuation branch's jump (branch_jumps.hpp): where the response changes by more than
     // the linear resonance explains.

@@ -26,4 +26,14 @@ std::optional<BranchJump> find_branch_jump(std::span<const double> frequencies, 
   return best;
 }
 
+std::optional<BranchBisection> plan_branch_bisection(std::span<const double> frequencies,
+                                                     std::span<const double> amplitudes,
+                                                     std::span<const double> linear, double tolerance, double ratio) {
+  const std::optional<BranchJump> j = find_branch_jump(frequencies, amplitudes, linear, ratio);
+  if (!j) return std::nullopt;
+  const double m = 0.5 * (j->frequency_before + j->frequency_after);
+  if (!(j->high() - j->low() > tolerance * m)) return std::nullopt;
+  return BranchBisection{m, j->frequency_before};
+}
+
 }  // namespace pdamp::study

@@ -15,6 +15,14 @@
 // differ by 1.1 / 0.9 = 1.22 from scatter alone; a 25 % change beyond the linear curve is more
 // than that scatter, while the jump of an impact damper's branch between its two coexisting
 // responses (impacting and sticking) is a factor of several.
+//
+// Refinement along the branch (sweep.refine): with the jump between f_b = f_step (before) and
+// f_a = f_{step+1} (after), the next inserted point is the midpoint f_m = (f_b + f_a) / 2, run
+// from the state the branch had after f_b; it is needed while |f_a - f_b| > tau f_m (tau =
+// sweep.refine_tolerance). The midpoint falls between f_b and f_a in sweep order, so the next
+// plan (from all points) finds the jump in [f_b, f_m] or [f_m, f_a] and halves that: bisection,
+// each new point continuing from the branch point before it. The plan is a pure function of the
+// points (frequencies and amplitudes as exact bits): a resumed branch plans the same points.
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -39,5 +47,17 @@ struct BranchJump {
 // non-positive amplitude gives no step.
 std::optional<BranchJump> find_branch_jump(std::span<const double> frequencies, std::span<const double> amplitudes,
                                            std::span<const double> linear, double ratio = kJumpRatio);
+
+struct BranchBisection {
+  double frequency = 0.0;  // the midpoint of the jump's interval, Hz
+  double before = 0.0;     // the branch point it continues from (f_b, before it in sweep order), Hz
+};
+
+// The next point of the branch's refinement, none when it does not jump or its jump is resolved
+// to `tolerance` (same arguments as find_branch_jump).
+std::optional<BranchBisection> plan_branch_bisection(std::span<const double> frequencies,
+                                                     std::span<const double> amplitudes,
+                                                     std::span<const double> linear, double tolerance,
+                                                     double ratio = kJumpRatio);
 
 }  // namespace pdamp::study

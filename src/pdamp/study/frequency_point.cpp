@@ -265,6 +265,18 @@ std::string point_start_state(const coupling::CoupledSystem& system, double freq
   return w.take();
 }
 
+void restore_start_state(coupling::CoupledSystem& system, std::string_view state) {
+  StateReader in(state);
+  in.tag("frequency point");
+  const std::uint64_t layout = in.u64();
+  if (layout != kPointStateLayout)
+    throw Error(fmt::format("point state of layout {} (this pdamp reads {})", layout, kPointStateLayout));
+  (void)in.f64();  // the frequency it was taken for
+  if (in.flag()) throw Error("point state: a point under way, not the state a point starts from");
+  system.import_state(in);
+  in.finish();
+}
+
 FrequencyPointResult run_frequency_point(coupling::CoupledSystem& system, double frequency, double amplitude,
                                          double dem_dt, const SteadyStateRule& rule, bool start_linear,
                                          const std::function<void(std::uint64_t)>& on_steps, int substeps,

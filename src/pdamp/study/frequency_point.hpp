@@ -115,6 +115,11 @@ struct PointCheckpointing {
 // no cycle run yet), as bytes for PointCheckpointing::resume.
 std::string point_start_state(const coupling::CoupledSystem& system, double frequency);
 
+// Puts `system` into the state a point_start_state() holds, whatever frequency it was taken for
+// (a continuation branch's refinement starts an inserted point from the state the branch had
+// after the point before it). Throws Error for a state of a point under way or of another system.
+void restore_start_state(coupling::CoupledSystem& system, std::string_view state);
+
 // Runs the system at `frequency` until steady (see above). `start_linear`: start from the linear
 // steady state with the bed carried along (an independent point); otherwise continue from the
 // current state. `on_steps` is told of progress.

@@ -108,11 +108,11 @@ FrfPreparation prepare_frf_study(const config::CaseConfig& c) {
                   static_cast<std::uint64_t>(std::ceil(rc.settle_time_limit / run.time_step.dt))};
   }
 
-  // The tasks: one per (run, frequency), or one per run for a continuation sweep; then one per
-  // refinement slot (sweep_refinement.hpp), in rounds of kRefineRoundPoints, each after its run's
+  // The tasks: one per (run, frequency), or one per run for a continuation sweep (its refinement
+  // slots inside it); otherwise one per refinement slot (sweep_refinement.hpp), in rounds of kRefineRoundPoints, each after its run's
   // requested points and earlier rounds, scheduled at the mean cost of the run's points.
   const std::size_t nf = p.frequencies.size();
-  p.refine_slots = c.sweep.refine && !p.continuation ? static_cast<std::size_t>(std::max(0, c.sweep.refine_points)) : 0;
+  p.refine_slots = c.sweep.refine ? static_cast<std::size_t>(std::max(0, c.sweep.refine_points)) : 0;
   const std::size_t ppr = p.points_per_run();
   for (std::size_t k = 0; k < p.runs.size(); ++k) {
     const PreparedRun& run = p.runs[k];
@@ -126,9 +126,14 @@ FrfPreparation prepare_frf_study(const config::CaseConfig& c) {
       t.cost += static_cast<double>(n) * static_cast<double>(run.particles);
     };
     if (p.continuation) {
+      // The branch, then its refinement slots in the same task: each inserted point continues
+      // from the branch's state at the point before it (branch_jumps.hpp), so they run on the
+      // branch's worker, after its requested points; they are not in the step total.
       PreparedTask t;
       for (std::size_t i = 0; i < nf; ++i) add(t, i);
+      for (std::size_t s = 0; s < p.refine_slots; ++s) t.points.push_back(k * ppr + nf + s);
       p.tasks.push_back(std::move(t));
+      continue;
     } else {
       for (std::size_t i = 0; i < nf; ++i) {
         PreparedTask t;

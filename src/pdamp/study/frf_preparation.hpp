@@ -70,7 +70,7 @@ struct FrfPreparation {
   std::vector<PreparedTask> tasks;      // one per (run, frequency), or one per run (continuation);
                                         // then one per refinement slot (no steps expected: its
                                         // frequency is planned when it runs)
-  std::size_t refine_slots = 0;         // per run (sweep.refine, independent sweeps)
+  std::size_t refine_slots = 0;         // per run (sweep.refine; continuation: inside the branch task)
 
   // The requested frequencies and the refinement slots: point = run x points_per_run + index.
   std::size_t points_per_run() const { return frequencies.size() + refine_slots; }

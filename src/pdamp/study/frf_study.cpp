@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <optional>
 
 #include "pdamp/core/error.hpp"
@@ -101,9 +102,6 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options, 
   const coupling::CoupledStructure& base = prep_.base_structure();
   r_.reference_structure = &base;
   r_.notes = base.notes;
-  if (c.sweep.refine && continuation_)
-    r_.notes.push_back("sweep.refine: a continuation sweep (mode up/down) is not refined: its points are the "
-                       "requested frequencies");
   for (int k = 0; k < base.num_modes(); ++k) r_.frequencies_hz.push_back(base.modes.omega[k] / (2 * M_PI));
 
   // The empty structure's linear response over the sweep range (per unit excitation).
@@ -151,8 +149,49 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options, 
   set_tasks(prep_.study_tasks(), runs_.size() * ppr_);
 }
 
+bool FrfStudy::branch_samples(std::size_t k, std::size_t slots, std::vector<double>& f, std::vector<double>& a,
+                              const FrequencyPointResult* pending, std::size_t pending_index) const {
+  f.clear();
+  a.clear();
+  for (std::size_t i = 0; i < nf_ + slots; ++i) {
+    const bool is_pending = pending != nullptr && i == pending_index;
+    if (!is_pending && !has(k * ppr_ + i)) return false;
+    if (!is_pending && runs_[k]->skipped[i]) continue;
+    const FrequencyPointResult& r = is_pending ? *pending : r_.cases[k].points[i];
+    f.push_back(r.frequency);
+    a.push_back(r.responses.at(0).displacement.amplitude);
+  }
+  return true;
+}
+
+std::optional<BranchBisection> FrfStudy::branch_plan(std::vector<double> f, std::vector<double> a) const {
+  // Sweep order: ascending up, descending down (the requested frequencies are sorted so when the
+  // file is read; an inserted point falls between its neighbours).
+  const bool up = c_.sweep.mode == config::SweepConfig::Mode::Up;
+  std::vector<std::size_t> order(f.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return up ? f[x] < f[y] : f[x] > f[y]; });
+  std::vector<double> fs, as, ls;
+  for (std::size_t i : order) {
+    fs.push_back(f[i]);
+    as.push_back(a[i]);
+    ls.push_back(std::abs(coupling::linear_response(*r_.reference_structure, f[i]).at(0)));
+  }
+  return plan_branch_bisection(fs, as, ls, c_.sweep.refine_tolerance);
+}
+
 FrfStudy::SlotPlan FrfStudy::slot_plan(std::size_t k, std::size_t index) const {
   SlotPlan plan;
+  if (continuation_) {  // one bisection per slot, planned from every point before it
+    std::vector<double> f, a;
+    if (!branch_samples(k, index - nf_, f, a)) return plan;
+    plan.known = true;
+    if (const auto b = branch_plan(std::move(f), std::move(a))) {
+      plan.frequency = b->frequency;
+      plan.before = b->before;
+    }
+    return plan;
+  }
   const std::size_t round_start = nf_ + (index - nf_) / kRefineRoundPoints * kRefineRoundPoints;
   std::vector<double> f, a;
   for (std::size_t i = 0; i < round_start; ++i) {
@@ -230,13 +269,15 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
   Run& state = *runs_[k];
   const PreparedRun& run = *state.prepared;
   // The frequency of each point: requested, or planned from the run's earlier rounds (which the
-  // schedulers finish first).
+  // schedulers finish first). A continuation branch's refinement slots follow its requested
+  // points in the task and are planned as the branch goes (branch_jumps.hpp).
   std::vector<double> frequency;
   for (std::size_t p : points) {
     if (p % ppr_ < nf_) {
       frequency.push_back(c_.sweep.frequencies[p % ppr_]);
       continue;
     }
+    if (continuation_) break;
     const SlotPlan plan = slot_plan(k, p % ppr_);
     if (!plan.known) throw Error(fmt::format("{}: started before the points it is planned from", point_label(p)));
     if (!plan.frequency) {
@@ -245,10 +286,18 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
     }
     frequency.push_back(*plan.frequency);
   }
+  const std::size_t requested = frequency.size();   // the points run at known frequencies
+  const std::size_t slots = points.size() - requested;  // continuation: refinement slots, in order
   prepare(k);
   if (run.empty) {
-    for (std::size_t j = 0; j < points.size(); ++j)
+    for (std::size_t j = 0; j < requested; ++j)
       context.done(points[j], encode_point(linear_frequency_point(*run.structure, frequency[j], run.info.amplitude)));
+    for (std::size_t s = 0; s < slots; ++s) {  // a linear branch does not jump: planned all the same
+      const SlotPlan plan = slot_plan(k, nf_ + s);
+      context.done(points[requested + s],
+                   plan.frequency ? encode_point(linear_frequency_point(*run.structure, *plan.frequency, run.info.amplitude))
+                                  : kSkippedSlot);
+    }
     return;
   }
   coupling::CoupledSystem system(*run.structure, state.beds, run.setups);
@@ -263,8 +312,8 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
     if (first < points.size()) resume = context.resume(points[first]);
     if (resume.empty()) first = 0;
   }
-  for (std::size_t j = first; j < points.size(); ++j) {
-    const double f = frequency[j];
+  // One point of the task (index j into points) at frequency f.
+  auto run_point = [&](std::size_t j, double f, bool start_linear, bool mid_checkpoints) {
     // A point that needs more blocks than expected extends the total as it goes (honest ETA); a
     // refinement slot was not in the total (task_steps): all its steps extend it.
     const std::uint64_t budget =
@@ -284,7 +333,7 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
     // Checkpoints of this point (not of the recorded one, whose recording lives in memory only).
     CheckpointSchedule schedule(c_.run.checkpoint_cycles, c_.run.checkpoint_minutes, context.stopping);
     PointCheckpointing cp;
-    if (checkpoints && !recorder) {
+    if (checkpoints && mid_checkpoints && !recorder) {
       cp.due = [&](std::uint64_t cycles) { return schedule.due(cycles); };
       cp.save = [&](std::uint64_t cycles, std::string bytes) {
         context.checkpoint(points[j], cycles, bytes);
@@ -293,8 +342,8 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
     }
     if (j == first) cp.resume = resume;
     const FrequencyPointResult result =
-        run_frequency_point(system, f, run.info.amplitude, run.time_step.dt, rule_, !continuation_ || j == 0,
-                            on_steps, c_.run.dem_substeps, recorder ? &*recorder : nullptr, &cp);
+        run_frequency_point(system, f, run.info.amplitude, run.time_step.dt, rule_, start_linear, on_steps,
+                            c_.run.dem_substeps, recorder ? &*recorder : nullptr, &cp);
     if (j == first) resume = {};
     if (recorder) {
       PointRecording rec = recorder->take();
@@ -304,10 +353,73 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
       std::lock_guard lock(recording_mutex_);
       r_.recording = std::move(rec);
     }
+    return result;
+  };
+
+  // Refinement along a continuation branch: the state the branch had after each of its points
+  // (by frequency bits), kept while there are slots; a requested point finished before this
+  // process resumed the branch is reached again by running the branch up to it (bitwise the same).
+  std::map<std::uint64_t, std::string> after;
+  auto keep_after = [&](double f) {
+    if (slots > 0) after[std::bit_cast<std::uint64_t>(f)] = point_start_state(system, f);
+  };
+  auto state_after = [&](double fb) -> const std::string& {
+    const std::uint64_t key = std::bit_cast<std::uint64_t>(fb);
+    if (auto it = after.find(key); it != after.end()) return it->second;
+    std::size_t j = 0;
+    while (j < requested && std::bit_cast<std::uint64_t>(frequency[j]) != key) ++j;
+    if (j == requested) throw Error(fmt::format("continuation branch: no state after {:.17g} Hz to refine from", fb));
+    coupling::CoupledSystem replay(*run.structure, state.beds, run.setups);
+    auto poll = [&](std::uint64_t) {
+      if (context.stopping && context.stopping()) throw PointInterrupted{};
+    };
+    for (std::size_t i = 0; i <= j; ++i)
+      (void)run_frequency_point(replay, frequency[i], run.info.amplitude, run.time_step.dt, rule_, i == 0, poll,
+                                c_.run.dem_substeps, nullptr, nullptr);
+    return after[key] = point_start_state(replay, fb);
+  };
+  // The start state of slot s (planned from every point before it, `current` the one finishing
+  // now at run index `current_index`), stored before `current` is recorded as finished.
+  auto store_slot_start = [&](std::size_t s, std::size_t current_index, const FrequencyPointResult& current) {
+    if (!checkpoints || s >= slots) return;
+    std::vector<double> f, a;
+    if (!branch_samples(k, s, f, a, &current, current_index)) return;
+    const std::optional<BranchBisection> b = branch_plan(std::move(f), std::move(a));
+    if (!b) return;
+    restore_start_state(system, state_after(b->before));
+    context.checkpoint(points[requested + s], 0, point_start_state(system, b->frequency));
+  };
+
+  for (std::size_t j = std::min(first, requested); j < requested; ++j) {
+    const FrequencyPointResult result = run_point(j, frequency[j], !continuation_ || j == 0, true);
+    keep_after(frequency[j]);
     // A continuation branch's next point starts from the state this one leaves: stored before
     // this point is recorded as finished, so that a kill between the two loses nothing.
-    if (checkpoints && j + 1 < points.size())
+    if (checkpoints && j + 1 < requested)
       context.checkpoint(points[j + 1], 0, point_start_state(system, frequency[j + 1]));
+    if (j + 1 == requested) store_slot_start(0, nf_ - 1, result);
+    context.done(points[j], encode_point(result));
+  }
+  // The slots: each the midpoint of the branch's jump, run from the state after the point before
+  // it; not needed once the jump is resolved (or the branch does not jump). A slot takes no
+  // checkpoint under way: resumed, it starts again from its start state, which is also the state
+  // after its branch point before it.
+  for (std::size_t s = first > requested ? first - requested : 0; s < slots; ++s) {
+    const std::size_t j = requested + s;
+    const SlotPlan plan = slot_plan(k, nf_ + s);
+    if (!plan.known) throw Error(fmt::format("{}: started before the points it is planned from", point_label(points[j])));
+    if (!plan.frequency) {
+      context.done(points[j], kSkippedSlot);
+      continue;
+    }
+    if (j == first) {
+      after[std::bit_cast<std::uint64_t>(plan.before)] = resume;
+    } else {
+      restore_start_state(system, state_after(plan.before));
+    }
+    const FrequencyPointResult result = run_point(j, *plan.frequency, false, false);
+    keep_after(*plan.frequency);
+    store_slot_start(s + 1, nf_ + s, result);
     context.done(points[j], encode_point(result));
   }
 }
