@@ -149,15 +149,13 @@ FrfStudy::FrfStudy(const config::CaseConfig& c, const FrfStudyOptions& options, 
   set_tasks(prep_.study_tasks(), runs_.size() * ppr_);
 }
 
-bool FrfStudy::branch_samples(std::size_t k, std::size_t slots, std::vector<double>& f, std::vector<double>& a,
-                              const FrequencyPointResult* pending, std::size_t pending_index) const {
+bool FrfStudy::branch_samples(std::size_t k, std::size_t slots, std::vector<double>& f, std::vector<double>& a) const {
   f.clear();
   a.clear();
   for (std::size_t i = 0; i < nf_ + slots; ++i) {
-    const bool is_pending = pending != nullptr && i == pending_index;
-    if (!is_pending && !has(k * ppr_ + i)) return false;
-    if (!is_pending && runs_[k]->skipped[i]) continue;
-    const FrequencyPointResult& r = is_pending ? *pending : r_.cases[k].points[i];
+    if (!has(k * ppr_ + i)) return false;
+    if (runs_[k]->skipped[i]) continue;
+    const FrequencyPointResult& r = r_.cases[k].points[i];
     f.push_back(r.frequency);
     a.push_back(r.responses.at(0).displacement.amplitude);
   }
@@ -378,16 +376,15 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
                                 c_.run.dem_substeps, nullptr, nullptr);
     return after[key] = point_start_state(replay, fb);
   };
-  // The start state of slot s (planned from every point before it, `current` the one finishing
-  // now at run index `current_index`), stored before `current` is recorded as finished.
-  auto store_slot_start = [&](std::size_t s, std::size_t current_index, const FrequencyPointResult& current) {
+  // The start state of slot s, stored once the point before it is recorded as finished: a slot's
+  // identity (its frequency) is known only then, and a checkpoint is matched by identity. A kill
+  // between the two runs the branch again from its first point (the same bytes again).
+  auto store_slot_start = [&](std::size_t s) {
     if (!checkpoints || s >= slots) return;
-    std::vector<double> f, a;
-    if (!branch_samples(k, s, f, a, &current, current_index)) return;
-    const std::optional<BranchBisection> b = branch_plan(std::move(f), std::move(a));
-    if (!b) return;
-    restore_start_state(system, state_after(b->before));
-    context.checkpoint(points[requested + s], 0, point_start_state(system, b->frequency));
+    const SlotPlan plan = slot_plan(k, nf_ + s);
+    if (!plan.frequency) return;
+    restore_start_state(system, state_after(plan.before));
+    context.checkpoint(points[requested + s], 0, point_start_state(system, *plan.frequency));
   };
 
   for (std::size_t j = std::min(first, requested); j < requested; ++j) {
@@ -397,8 +394,8 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
     // this point is recorded as finished, so that a kill between the two loses nothing.
     if (checkpoints && j + 1 < requested)
       context.checkpoint(points[j + 1], 0, point_start_state(system, frequency[j + 1]));
-    if (j + 1 == requested) store_slot_start(0, nf_ - 1, result);
     context.done(points[j], encode_point(result));
+    if (j + 1 == requested) store_slot_start(0);
   }
   // The slots: each the midpoint of the branch's jump, run from the state after the point before
   // it; not needed once the jump is resolved (or the branch does not jump). A slot takes no
@@ -419,8 +416,8 @@ void FrfStudy::run_task(std::size_t task, const TaskContext& context) {
     }
     const FrequencyPointResult result = run_point(j, *plan.frequency, false, false);
     keep_after(*plan.frequency);
-    store_slot_start(s + 1, nf_ + s, result);
     context.done(points[j], encode_point(result));
+    store_slot_start(s + 1);
   }
 }
 

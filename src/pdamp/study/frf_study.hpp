@@ -159,9 +159,7 @@ class FrfStudy : public PointStudy {
   // A continuation branch: its requested points and first `slots` refinement slots (not-needed
   // ones left out), false when one of them is not in yet; and the next bisection of its jump
   // (branch_jumps.hpp) from such samples, in any order.
-  // `pending` (may be null): the result of point `pending_index` of the run, finishing now.
-  bool branch_samples(std::size_t run, std::size_t slots, std::vector<double>& f, std::vector<double>& a,
-                      const FrequencyPointResult* pending = nullptr, std::size_t pending_index = 0) const;
+  bool branch_samples(std::size_t run, std::size_t slots, std::vector<double>& f, std::vector<double>& a) const;
   std::optional<BranchBisection> branch_plan(std::vector<double> f, std::vector<double> a) const;
 
   const config::CaseConfig& c_;
