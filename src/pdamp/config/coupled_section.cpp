@@ -61,14 +61,18 @@ constexpr KeySpec kCoupledKeys[] = {
      .doc = "Adaptive refinement of an independent sweep: after the requested frequencies, each run adds points "
             "(midpoints of its sampled intervals) beside its peak and in the intervals holding its half-power "
             "points, in rounds of 4, until the peak's frequency and amplitude are resolved to `refine_tolerance` "
-            "or `refine_points` are spent. Refined points are listed in frequency order (refined = 1). A "
-            "continuation sweep (mode up/down) is not refined."},
+            "or `refine_points` are spent. A continuation sweep (mode up/down) refines along its branch: while "
+            "the branch jumps (a step changing the response 25 % beyond the linear curve's change), the midpoint "
+            "of the jump's interval is run from the state after the point before it, halving the interval until "
+            "it is narrower than `refine_tolerance` x f or `refine_points` are spent. Refined points are listed "
+            "in frequency order (refined = 1)."},
     {.path = "sweep.refine_tolerance", .type = ValueType::Real, .unit = "1", .default_toml = "0.005", .min = 0.0,
      .max = 0.5, .min_exclusive = true,
      .doc = "Resolved when the samples either side of the highest lie within this fraction of the resonance "
             "frequency of it, the interpolated peak amplitude exceeds the highest sample by at most this "
             "fraction, and the intervals holding the half-power points are at most twice this fraction of the "
-            "resonance frequency wide."},
+            "resonance frequency wide. A continuation sweep: its jump's interval narrower than this fraction of "
+            "its midpoint frequency."},
     {.path = "sweep.refine_points", .type = ValueType::Integer, .unit = "1", .default_toml = "24", .min = 0,
      .max = 4000,
      .doc = "Most points refinement adds per run (rounded up to a multiple of 4, the points of one round); "
