@@ -88,10 +88,11 @@ std::string check_coupled(const config::CaseConfig& c) {
                    prep.runs.size() / seeds, seeds, seed_list(c.run), prep.runs.size(), prep.frequencies.size(),
                    prep.continuation ? "continuation sweep" : "independent points", c.responses.size());
   if (prep.refine_slots > 0)
-    s += fmt::format("refinement: up to {} more points per run around its peak and half-power points (sweep.refine_points, "
-                     "to sweep.refine_tolerance = {:g}); the estimate below counts the requested frequencies, its "
-                     "bound (at most) every slot too\n",
-                     prep.refine_slots, c.sweep.refine_tolerance);
+    s += fmt::format("refinement: up to {} more points per run {} (sweep.refine_points, to sweep.refine_tolerance = "
+                     "{:g}); the estimate below counts the requested frequencies, its bound (at most) every slot too\n",
+                     prep.refine_slots,
+                     prep.continuation ? "bisecting where its branch jumps" : "around its peak and half-power points",
+                     c.sweep.refine_tolerance);
   const auto [fmin, fmax] = std::minmax_element(prep.frequencies.begin(), prep.frequencies.end());
   std::size_t largest_case = 0;
   for (const PreparedRun& run : prep.runs) {
