@@ -57,7 +57,11 @@ refuse_damaged() {
   local copy=$1.damaged f
   rm -rf "$copy"; cp -r "$1" "$copy"
   for f in "$copy"/points/*.ckpt.*; do head -c 100 "$f" > "$f.cut"; mv "$f.cut" "$f"; done
-  f=$(ls "$copy"/points/*.ckpt.* | head -1)
+  # The file named is the first of a point not finished: a finished point's checkpoint left by a
+  # kill between its record and the removal of its checkpoint is removed, not read.
+  local g; f=
+  for g in $(ls "$copy"/points/*.ckpt.*); do [[ -e ${g%.ckpt.*}.rec ]] || { f=$g; break; }; done
+  [[ -n $f ]] || return 0  # only finished points' leftovers: nothing to refuse (tried after the next kill)
   bash "$here/../expect_error.sh" "$(basename "$f"): damaged checkpoint: truncated.*--fresh" \
     "$pdamp" run "${args[@]}" -o "$copy" -q
   refused_once=1
