@@ -37,6 +37,7 @@
 #include "pdamp/coupling/coupled_structure.hpp"
 #include "pdamp/dem/filling.hpp"
 #include "pdamp/dem/time_step.hpp"
+#include "pdamp/study/branch_jumps.hpp"
 #include "pdamp/study/frequency_point.hpp"
 #include "pdamp/study/frf_preparation.hpp"
 #include "pdamp/study/point_recording.hpp"
@@ -68,6 +69,7 @@ struct CaseResult {
   bool all_settled = true;
   std::size_t refined_points = 0;            // points added by refinement
   bool peak_resolved = false;                // the samples resolve the peak to sweep.refine_tolerance
+  std::optional<BranchJump> jump;            // continuation sweep: the branch's largest jump (branch_jumps.hpp)
   // 95 % intervals (frf_intervals.hpp); NaN ends: none.
   Interval frequency_interval{}, peak_interval{}, reduction_db_interval{}, reduction_exact_db_interval{},
       damping_ratio_interval{};
@@ -151,8 +153,14 @@ class FrfStudy : public PointStudy {
   struct SlotPlan {
     bool known = false;
     std::optional<double> frequency;
+    double before = 0.0;  // continuation: the branch point the slot continues from, Hz
   };
   SlotPlan slot_plan(std::size_t run, std::size_t index) const;
+  // A continuation branch: its requested points and first `slots` refinement slots (not-needed
+  // ones left out), false when one of them is not in yet; and the next bisection of its jump
+  // (branch_jumps.hpp) from such samples, in any order.
+  bool branch_samples(std::size_t run, std::size_t slots, std::vector<double>& f, std::vector<double>& a) const;
+  std::optional<BranchBisection> branch_plan(std::vector<double> f, std::vector<double> a) const;
 
   const config::CaseConfig& c_;
   FrfStudyOptions options_;
