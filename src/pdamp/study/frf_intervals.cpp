@@ -36,15 +36,9 @@ double point_standard_error(double spread, int blocks, bool linear) {
 }
 
 PeakMetrics inverse_square_peak_metrics(std::span<const double> f, std::span<const double> a) {
-  PeakMetrics m;
-  m.damping_ratio = kNaN;
+  PeakMetrics m = highest_sample(f, a);
   if (f.empty()) return m;
-  std::size_t k = 0;
-  for (std::size_t i = 1; i < a.size(); ++i)
-    if (a[i] > a[k]) k = i;
-  m.frequency = f[k];
-  m.amplitude = a[k];
-  m.interior = k > 0 && k + 1 < a.size();
+  const std::size_t k = highest_sample_index(a);
   auto y = [&](std::size_t i) { return 1.0 / (a[i] * a[i]); };
   if (m.interior && a[k - 1] > 0 && a[k] > 0 && a[k + 1] > 0) {
     // Parabola through (f_i^2, 1/a_i^2), i = k-1, k, k+1; its minimum.

@@ -6,16 +6,28 @@
 
 namespace pdamp::study {
 
-PeakMetrics peak_metrics(const std::vector<double>& f, const std::vector<double>& a) {
-  PeakMetrics m;
-  m.damping_ratio = std::numeric_limits<double>::quiet_NaN();
-  if (f.empty()) return m;
+std::size_t highest_sample_index(std::span<const double> a) {
   std::size_t k = 0;
   for (std::size_t i = 1; i < a.size(); ++i)
     if (a[i] > a[k]) k = i;
+  return k;
+}
+
+PeakMetrics highest_sample(std::span<const double> f, std::span<const double> a) {
+  PeakMetrics m;
+  m.damping_ratio = std::numeric_limits<double>::quiet_NaN();
+  if (f.empty()) return m;
+  const std::size_t k = highest_sample_index(a);
   m.frequency = f[k];
   m.amplitude = a[k];
   m.interior = k > 0 && k + 1 < a.size();
+  return m;
+}
+
+PeakMetrics peak_metrics(const std::vector<double>& f, const std::vector<double>& a) {
+  PeakMetrics m = highest_sample(f, a);
+  if (f.empty()) return m;
+  const std::size_t k = highest_sample_index(a);
   if (m.interior) {
     // Parabola through (f_{k-1}, a_{k-1}), (f_k, a_k), (f_{k+1}, a_{k+1}).
     const double x0 = f[k - 1], x1 = f[k], x2 = f[k + 1], y0 = a[k - 1], y1 = a[k], y2 = a[k + 1];

@@ -14,7 +14,9 @@
 //   search until it is 1e-12 f wide (|X| is flat at the top, so the amplitude is then exact to
 //   machine precision), and finds the half-power frequencies by bisection on |X| - |X|_peak/sqrt 2
 //   to the same width. A peak at an end of the band is reported with interior = false.
+#include <cstddef>
 #include <functional>
+#include <span>
 #include <vector>
 
 namespace pdamp::study {
@@ -27,6 +29,11 @@ struct PeakMetrics {
   double damping_ratio = 0.0;  // NaN when not resolved
   bool resolved = false;
 };
+
+// The highest sample as a peak (frequency, amplitude, interior; damping NaN, not resolved): where
+// every peak model starts.
+PeakMetrics highest_sample(std::span<const double> frequencies, std::span<const double> amplitudes);
+std::size_t highest_sample_index(std::span<const double> amplitudes);  // the first of equal maxima
 
 PeakMetrics peak_metrics(const std::vector<double>& frequencies, const std::vector<double>& amplitudes);
 
